@@ -1,0 +1,40 @@
+#include "core/atomic_file.hpp"
+
+#include <fstream>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "core/errors.hpp"
+
+namespace mlf {
+
+std::filesystem::path temporary_path_for(const std::filesystem::path& target) {
+    const auto name = fmt::format(".{}.tmp{}", target.filename().string(), static_cast<long>(getpid()));
+    return target.parent_path() / name;
+}
+
+void write_atomic(const std::filesystem::path& target,
+                  const std::function<void(const std::filesystem::path&)>& writer) {
+    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+    const auto tmp = temporary_path_for(target);
+    try {
+        writer(tmp);
+        std::filesystem::rename(tmp, target);
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw;
+    }
+}
+
+void write_file_atomic(const std::filesystem::path& target, const std::string& content) {
+    write_atomic(target, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << content;
+        out.close();
+        if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+    });
+}
+
+}  // namespace mlf

@@ -1,0 +1,36 @@
+#pragma once
+// manifest.json of a run (DESIGN.md §5): program version and git revision, the resolved case,
+// derived dimensionless numbers, wall times per stage, warnings and the files written. Every
+// output of a run goes through here so the list of files is complete; the manifest itself is
+// rewritten atomically after each addition, so a crashed run still says what it wrote.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace mlf {
+
+std::string program_version();
+std::string git_revision();
+
+class Manifest {
+public:
+    explicit Manifest(std::filesystem::path run_dir, std::string command = {});
+
+    const std::filesystem::path& run_dir() const { return run_dir_; }
+    std::filesystem::path path(const std::string& relative) const { return run_dir_ / relative; }
+
+    void set_case(const nlohmann::json& resolved_case);
+    void set_derived(const std::string& key, const nlohmann::json& value);
+    void add_wall_time(const std::string& stage, double seconds);
+    void add_warning(const std::string& message);  // also logged
+    void add_file(const std::string& relative, const std::string& description = {});
+    const nlohmann::json& json() const { return json_; }
+    void save() const;
+
+private:
+    std::filesystem::path run_dir_;
+    nlohmann::json json_;
+};
+
+}  // namespace mlf

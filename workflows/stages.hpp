@@ -1,0 +1,26 @@
+#pragma once
+// The stages `mlf run` can execute, in pipeline order. Each stage reads its own table of the
+// resolved case and writes into the run folder through the manifest. A module adds its stage in
+// register_builtin_stages(); the [workflow] pipeline runs them in this order.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/case_file.hpp"
+#include "core/manifest.hpp"
+
+namespace mlf {
+
+struct RunOptions {
+    bool resume = false;
+};
+
+struct Stage {
+    std::string table;        // the case table that switches the stage on: "lbm", "fit", "compare", ...
+    std::string description;  // one line
+    std::function<void(const Case&, Manifest&, const RunOptions&)> run;
+};
+
+const std::vector<Stage>& builtin_stages();
+
+}  // namespace mlf
