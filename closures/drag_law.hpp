@@ -14,6 +14,7 @@
 #include "closures/drag/gidaspow.hpp"
 #include "closures/drag/koch_hill.hpp"
 #include "closures/drag/koch_hill_mfix.hpp"
+#include "closures/drag/polydisperse.hpp"
 #include "closures/drag/schiller_naumann.hpp"
 #include "closures/drag/syamlal_obrien.hpp"
 #include "closures/drag/tang.hpp"

@@ -1,5 +1,6 @@
 #include "core/case_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -218,10 +219,10 @@ namespace {
 
 struct Reader {
     std::string source;
-    std::vector<std::string> problems;
+    std::vector<std::pair<int, std::string>> problems;
 
     void problem(int line, const std::string& where, const std::string& message) {
-        problems.push_back(fmt::format("{}:{}: '{}': {}", source, line, where, message));
+        problems.emplace_back(line, fmt::format("{}:{}: '{}': {}", source, line, where, message));
     }
 
     static int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
@@ -381,7 +382,11 @@ Case resolve(const toml::table& tbl, const std::string& source, const CaseSchema
     if (!reader.problems.empty()) {
         std::string message = fmt::format("{} problem{} in case file {}:\n", reader.problems.size(),
                                           reader.problems.size() == 1 ? "" : "s", source);
-        message += join(reader.problems, "\n");
+        std::stable_sort(reader.problems.begin(), reader.problems.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<std::string> lines;
+        for (const auto& p : reader.problems) lines.push_back(p.second);
+        message += join(lines, "\n");
         throw InputError(message);
     }
     return c;

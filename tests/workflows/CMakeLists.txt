@@ -1,0 +1,6 @@
+# The mlf command line: exit statuses, strict input, and the files a run writes.
+mlf_add_cli_test(cli_drag_eval_bvk COMMAND drag eval bvk --phi 0.3 --re 100 --json LABELS unit
+                 PASS_REGEX "\"F_d\":19\\.68")
+mlf_add_cli_test(cli_drag_list_json COMMAND drag list --json LABELS unit PASS_REGEX "\"name\": \"koch_hill_mfix\"")
+mlf_add_test(test_cli SOURCES test_cli.cpp LABELS unit DEPENDS mlf::core)
+add_dependencies(test_cli mlf)
