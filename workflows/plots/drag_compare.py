@@ -56,7 +56,7 @@ def main(run_dir):
     ax.set_xlabel(r"solid fraction $\phi$ [-]")
     ax.set_ylabel(r"$F_d\,(1-\phi)^2$ [-]")
     ax.set_title(r"Normalised drag times porosity squared, Re = 1 (seed paper Fig. 2 form)")
-    ax.legend(ncol=2)
+    ax.legend(ncol=2, title="faint: outside the law's validity range", title_fontsize=7)
     mlfplot.save(fig, os.path.join(plots, "fig2_drag_eps2_re1.png"))
 
     # F_d against phi, one chart per Re.
@@ -72,7 +72,7 @@ def main(run_dir):
         ax.set_xlabel(r"solid fraction $\phi$ [-]")
         ax.set_ylabel(r"$F_d = f_d/(3\pi\mu d U_s)$ [-]")
         ax.set_title(f"Drag-only normalised force against solid fraction, Re = {re}")
-        ax.legend(ncol=2)
+        ax.legend(ncol=2, title="faint: outside the law's validity range", title_fontsize=7)
         mlfplot.save(fig, os.path.join(plots, f"drag_vs_phi_re{re}.png"))
 
     # F_d against Re at fixed phi: one panel per phi.

@@ -31,5 +31,6 @@ def save(fig, path):
 
 
 def style_for(index):
-    cmap = plt.get_cmap("tab20")
-    return {"color": cmap(index % 20), "linestyle": LINESTYLES[(index // 10) % len(LINESTYLES)]}
+    """Distinct colour and line style for the index-th curve (laws that coincide stay visible)."""
+    cmap = plt.get_cmap("tab10")
+    return {"color": cmap(index % 10), "linestyle": LINESTYLES[index % len(LINESTYLES)]}
