@@ -14,6 +14,9 @@ mlf_add_module(core
     atomic_file.cpp
     csv.cpp
     manifest.cpp
+    grid/staggered_grid.cpp
+    grid/boundary.cpp
+    grid/pressure_solver.cpp
   DEPENDS
     Eigen3::Eigen fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json mlf_hdf5)
 target_include_directories(mlf_core PUBLIC ${PROJECT_BINARY_DIR}/generated)

@@ -1,0 +1,67 @@
+#pragma once
+// Boundary descriptors of a box-shaped staggered-grid domain, shared by the dpm gas phase and the
+// two-fluid model. Each of the six box faces is one of
+//   no-slip wall      u = 0 (normal and tangential)
+//   free-slip wall    u·n = 0, ∂u_t/∂n = 0
+//   inlet             a uniform background superficial velocity plus any number of jets/spouts,
+//                     each a rectangle on the face with its own superficial velocity, start time
+//                     and duration (the seed paper's distributor + central jet, Table 1)
+//   pressure outlet   p = p_out at the face, ∂u/∂n = 0 for the outflow
+// Inlet velocities are superficial (volume flux per face area, U = ε u): a solver imposes the
+// face flux ε_f u_f = U, which is how the seed paper's "background velocity" is defined.
+// Faces are numbered 2·axis + side, side 0 the low end (x = x0) and 1 the high end.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mlf::grid {
+
+enum class BoundaryKind { NoSlipWall, FreeSlipWall, Inlet, PressureOutlet };
+
+std::string to_string(BoundaryKind kind);
+// "no_slip", "free_slip", "inlet", "pressure_outlet"; throws InputError naming the nearest choice.
+BoundaryKind boundary_kind_from_string(const std::string& name);
+
+// A jet or spout: a rectangle on an inlet face, centred at (centre_a, centre_b) along the face's
+// two tangential axes (in increasing axis order: for a z-face, a = x and b = y), `width` along a
+// and `depth` along b (depth <= 0: the whole depth of the face). Active for start <= t < start + duration.
+struct Jet {
+    double centre_a = 0.0, centre_b = 0.0;
+    double width = 0.0, depth = 0.0;
+    double velocity = 0.0;  // superficial, into the domain [m/s]
+    double start = 0.0;
+    double duration = std::numeric_limits<double>::infinity();
+    bool active(double t) const { return t >= start && t < start + duration; }
+};
+
+struct FaceBoundary {
+    BoundaryKind kind = BoundaryKind::NoSlipWall;
+    double background_velocity = 0.0;  // inlet: superficial velocity into the domain [m/s]
+    std::vector<Jet> jets;             // inlet only
+    double pressure = 0.0;             // outlet: p_out [Pa]
+};
+
+class BoundaryConditions {
+public:
+    // All six faces no-slip walls.
+    BoundaryConditions() = default;
+
+    FaceBoundary& face(int axis, int side) { return faces_[2 * axis + side]; }
+    const FaceBoundary& face(int axis, int side) const { return faces_[2 * axis + side]; }
+    bool any_pressure_outlet() const;
+
+    // Superficial inflow velocity [m/s] into the domain, averaged over the boundary patch
+    // [a0, a1] × [b0, b1] of face (axis, side) at time t (area-weighted, so a jet narrower than a
+    // gas cell still injects its full volume flux). Zero for walls and outlets.
+    double inflow(int axis, int side, double a0, double a1, double b0, double b1, double t) const;
+
+    // Checks jets lie on inlets and inside their face (extent `len_a`, `len_b`, origin 0);
+    // throws InputError naming the face and jet.
+    void validate(const std::array<double, 3>& origin, const std::array<double, 3>& lengths) const;
+
+private:
+    std::array<FaceBoundary, 6> faces_{};
+};
+
+}  // namespace mlf::grid

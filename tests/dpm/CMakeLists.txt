@@ -1,0 +1,2 @@
+# core/grid is owned by the dpm helper and tested here until tests/core/grid/ has its own hook.
+mlf_add_test(test_core_grid SOURCES test_core_grid.cpp DEPENDS mlf::core LABELS unit)
