@@ -1,5 +1,7 @@
 mlf_add_module(closures
   SOURCES
     drag_law.cpp
+    ktgf/ktgf_set.cpp
+    ktgf/closure_file.cpp
   DEPENDS
     mlf::core)

@@ -1,0 +1,47 @@
+#pragma once
+// KTGF closure files: the TOML file in which the fitting module hands a fitted closure set to the
+// two-fluid model (DESIGN.md §2: "fitted:PATH"). Layout:
+//
+//   [ktgf]
+//   format_version = 1
+//   rdf = "carnahan_starling"        # model names, as in `ktgf_registries()`
+//   viscosity = "gidaspow"
+//   conductivity = "gidaspow"
+//   dissipation = "lun"
+//   friction = "schaeffer"
+//   slip_production = false
+//   [ktgf.coefficients]
+//   e = 0.9                          # restitution coefficient
+//   c_p = 1.0                        # prefactors of p_s, mu_s, lambda_s, kappa_s, gamma_s
+//   c_mu = 1.0
+//   c_lambda = 1.0
+//   c_kappa = 1.0
+//   c_gamma = 1.0
+//   [ktgf.meta]                      # free text/number metadata (source run, fit residual, ...)
+//
+// Reading is strict: an unknown key, a wrong type, an unknown model name or a coefficient out of
+// range throws InputError naming the file, line and key. Absent keys keep the defaults.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "closures/ktgf/ktgf_set.hpp"
+
+namespace mlf::ktgf {
+
+struct KtgfClosureFile {
+    KtgfModelNames names;
+    KtgfCoefficients coefficients;
+    bool slip_production = false;
+    std::map<std::string, std::string> meta;
+};
+
+std::string to_toml(const KtgfClosureFile& file);
+// Writes atomically (core/atomic_file.hpp).
+void write_ktgf_closure_file(const std::filesystem::path& path, const KtgfClosureFile& file);
+KtgfClosureFile parse_ktgf_closure_file(const std::string& text, const std::string& source_name);
+KtgfClosureFile read_ktgf_closure_file(const std::filesystem::path& path);
+// The closure set the file describes (names resolved, coefficients checked).
+KtgfSet make_ktgf_set(const KtgfClosureFile& file);
+
+}  // namespace mlf::ktgf
