@@ -17,6 +17,8 @@ mlf_add_module(core
     grid/staggered_grid.cpp
     grid/boundary.cpp
     grid/pressure_solver.cpp
+    hdf5_file.cpp
+    xdmf.cpp
   DEPENDS
     Eigen3::Eigen fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json mlf_hdf5)
 target_include_directories(mlf_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
