@@ -3,6 +3,8 @@ mlf_add_module(workflows
     case_schema.cpp
     drag_compare.cpp
     plotting.cpp
+    report.cpp
+    stage_cache.cpp
     stages.cpp
   DEPENDS
     mlf::core mlf::closures)

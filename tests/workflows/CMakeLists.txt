@@ -4,3 +4,4 @@ mlf_add_cli_test(cli_drag_eval_bvk COMMAND drag eval bvk --phi 0.3 --re 100 --js
 mlf_add_cli_test(cli_drag_list_json COMMAND drag list --json LABELS unit PASS_REGEX "\"name\": \"koch_hill_mfix\"")
 mlf_add_test(test_cli SOURCES test_cli.cpp LABELS unit DEPENDS mlf::core)
 add_dependencies(test_cli mlf)
+mlf_add_test(test_stage_cache_report SOURCES test_stage_cache_report.cpp LABELS unit DEPENDS mlf::workflows)
