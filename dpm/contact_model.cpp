@@ -1,0 +1,119 @@
+#include "dpm/contact_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "core/strings.hpp"
+
+namespace mlf::dpm {
+
+ContactEnd contact_end_from_string(const std::string& name) {
+    if (name == "overlap") return ContactEnd::Overlap;
+    if (name == "force") return ContactEnd::Force;
+    throw InputError(fmt::format("unknown contact_end '{}'{}; known: overlap, force", name,
+                                 did_you_mean(name, {"overlap", "force"})));
+}
+
+std::string to_string(ContactEnd end) { return end == ContactEnd::Overlap ? "overlap" : "force"; }
+
+namespace {
+// Schwager & Pöschel: the force-based duration in units of 1/ω₀, for x = β/ω₀ < 1/√2.
+double force_end_duration(double x) {
+    const double s = std::sqrt(1.0 - x * x);  // ω/ω₀
+    // arctan(2βω/(ω²−β²)) continued through ω = β by atan2.
+    return (kPi - std::atan2(2.0 * x * s, 1.0 - 2.0 * x * x)) / s;
+}
+double force_end_restitution(double x) { return std::exp(-x * force_end_duration(x)); }
+const double kForceEndMinRestitution = std::exp(-kPi / 2.0);
+}  // namespace
+
+double damping_from_restitution(double k_n, double m_eff, double e, ContactEnd end) {
+    if (!(e > 0.0) || e > 1.0) throw InputError(fmt::format("restitution e_n = {} must lie in (0, 1]", e));
+    if (e == 1.0) return 0.0;
+    const double omega0 = std::sqrt(k_n / m_eff);
+    if (end == ContactEnd::Overlap) {
+        const double l = std::log(e);
+        return 2.0 * std::sqrt(k_n * m_eff) * std::fabs(l) / std::sqrt(kPi * kPi + l * l);
+    }
+    if (e <= kForceEndMinRestitution * 1.0001)
+        throw InputError(fmt::format("restitution e_n = {} is below {:.4f}, the smallest the force-based contact end "
+                                     "(Schwager & Pöschel 2007) reaches for beta < omega0/sqrt(2); use "
+                                     "contact_end = \"overlap\"", e, kForceEndMinRestitution));
+    // e(x) decreases monotonically on (0, 1/√2): bisection to round-off.
+    double lo = 0.0, hi = 1.0 / std::sqrt(2.0);
+    for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (force_end_restitution(mid) > e ? lo : hi) = mid;
+    }
+    return 2.0 * m_eff * omega0 * 0.5 * (lo + hi);
+}
+
+double collision_time(double k_n, double m_eff, double eta_n, ContactEnd end) {
+    const double omega0 = std::sqrt(k_n / m_eff);
+    const double beta = eta_n / (2.0 * m_eff);
+    if (end == ContactEnd::Overlap) return kPi / std::sqrt(omega0 * omega0 - beta * beta);
+    return force_end_duration(beta / omega0) / omega0;
+}
+
+double restitution_from_damping(double k_n, double m_eff, double eta_n, ContactEnd end) {
+    const double beta = eta_n / (2.0 * m_eff);
+    return std::exp(-beta * collision_time(k_n, m_eff, eta_n, end));
+}
+
+namespace {
+ContactCoefficients make_coefficients(const MaterialPairParams& p, double m_eff, ContactEnd end) {
+    ContactCoefficients c;
+    c.k_n = p.k_n;
+    c.m_eff = m_eff;
+    c.eta_n = damping_from_restitution(p.k_n, m_eff, p.e_n, end);
+    c.k_t = p.k_t_ratio * p.k_n;
+    c.eta_t = p.eta_t_ratio * c.eta_n;
+    c.mu = p.friction;
+    c.t_c = collision_time(p.k_n, m_eff, c.eta_n, end);
+    return c;
+}
+}  // namespace
+
+ContactTable::ContactTable(const std::vector<Species>& species, const std::vector<std::string>& materials,
+                           const std::vector<std::pair<std::pair<std::string, std::string>, MaterialPairParams>>& pairs,
+                           ContactEnd end)
+    : ns_(static_cast<int>(species.size())), end_(end) {
+    auto find = [&](const std::string& a, const std::string& b) -> const MaterialPairParams& {
+        for (const auto& [names, params] : pairs)
+            if ((names.first == a && names.second == b) || (names.first == b && names.second == a)) return params;
+        throw InputError(fmt::format("contact parameters for the material pair ({}, {}) are missing", a, b));
+    };
+    for (const auto& [names, params] : pairs) {
+        if (!(params.k_n > 0.0))
+            throw InputError(fmt::format("contact ({}, {}): k_n = {} N/m must be positive", names.first,
+                                         names.second, params.k_n));
+        if (params.friction < 0.0 || params.k_t_ratio < 0.0 || params.eta_t_ratio < 0.0)
+            throw InputError(fmt::format("contact ({}, {}): friction, k_t_ratio and eta_t_ratio must be >= 0",
+                                         names.first, names.second));
+    }
+    pp_.resize(static_cast<std::size_t>(ns_) * ns_);
+    pw_.resize(ns_);
+    for (int a = 0; a < ns_; ++a) {
+        const std::string& ma = materials.at(species[a].material);
+        for (int b = 0; b < ns_; ++b) {
+            const std::string& mb = materials.at(species[b].material);
+            const double m_eff = species[a].mass() * species[b].mass() / (species[a].mass() + species[b].mass());
+            pp_[a * ns_ + b] = make_coefficients(find(ma, mb), m_eff, end);
+        }
+        pw_[a] = make_coefficients(find(ma, "wall"), species[a].mass(), end);
+    }
+}
+
+double ContactTable::min_collision_time() const {
+    double t = std::numeric_limits<double>::infinity();
+    for (const auto& c : pp_) t = std::min(t, c.t_c);
+    for (const auto& c : pw_) t = std::min(t, c.t_c);
+    return t;
+}
+
+}  // namespace mlf::dpm

@@ -1,0 +1,93 @@
+#pragma once
+// The soft-sphere DEM core: particles in a box with six plane walls, linear spring–dashpot
+// contacts (dpm/contact_model.hpp), linked-cell Verlet lists (dpm/neighbor_list.hpp), gravity and
+// an external force per particle held over a fluid step (drag, pressure gradient).
+//
+// Time integration: velocity Verlet (kick–drift–kick), second order in Δt:
+//   v(t+Δt/2) = v(t) + Δt/2 F(t)/m;  x(t+Δt) = x(t) + Δt v(t+Δt/2);  F(t+Δt);  v(t+Δt) = v(t+Δt/2) + Δt/2 F(t+Δt)/m
+// (the same for ω with the torques). The dashpots need v(t+Δt) before F(t+Δt) exists; they use the
+// prediction v(t+Δt/2) + Δt/2 F(t)/m, which keeps the velocity-dependent forces second order
+// (LAMMPS/LIGGGHTS use the half-step velocity there, which is first order in the damping). The step is dt_fraction · t_c,min, or an explicit dt; a step
+// longer than t_c,min/10 (MFiX's limit) is refused at set-up with an InputError giving the limit.
+// A run stops with SolverError when an overlap exceeds max_overlap_fraction of the pair's mean
+// diameter (the stiffness is too low or the step too long for the impact speeds).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "dpm/contact_model.hpp"
+#include "dpm/neighbor_list.hpp"
+#include "dpm/particles.hpp"
+
+namespace mlf::dpm {
+
+struct DemSettings {
+    std::array<double, 3> box_lo{0, 0, 0};
+    std::array<double, 3> box_hi{1, 1, 1};
+    std::array<double, 3> gravity{0, 0, -9.81};
+    double dt = 0.0;             // s; 0: dt_fraction · t_c,min
+    double dt_fraction = 0.05;   // Δt / t_c (t_c/20)
+    double min_steps_per_collision = 10.0;
+    double skin_fraction = 0.2;  // Verlet skin / d_max
+    double max_overlap_fraction = 0.05;
+    int threads = 0;             // 0: OpenMP default
+};
+
+struct DemCounters {
+    long steps = 0;
+    long rebuilds = 0;
+    double max_overlap_fraction = 0.0;  // largest δ/d seen since the last reset
+};
+
+class DemSystem {
+public:
+    DemSystem(std::vector<Species> species, ContactTable contacts, DemSettings settings);
+
+    Particles& particles() { return p_; }
+    const Particles& particles() const { return p_; }
+    const std::vector<Species>& species() const { return species_; }
+    const ContactTable& contacts() const { return contacts_; }
+    const DemSettings& settings() const { return settings_; }
+    double dt() const { return dt_; }
+    double time() const { return time_; }
+    void set_time(double t) { time_ = t; }
+    const DemCounters& counters() const { return counters_; }
+    void reset_max_overlap() { counters_.max_overlap_fraction = 0.0; }
+
+    // Call after adding or moving particles by hand: rebuilds the list and computes F(t).
+    void initialise();
+    // One velocity-Verlet step of dt(); throws SolverError on an excessive overlap.
+    void step();
+    void run(long steps);
+
+    // Elastic energy stored in the normal and tangential springs (for energy tests), J.
+    double elastic_energy() const;
+    // Wall and pair histories, for checkpoints.
+    std::vector<double>& wall_history() { return wall_history_; }
+    NeighborList& neighbor_list() { return list_; }
+
+private:
+    void compute_forces();
+    template <bool Clip>
+    void pair_forces(double* fx, double* fy, double* fz, double* tx, double* ty, double* tz, double& max_overlap,
+                     std::size_t begin, std::size_t end);
+    template <bool Clip>
+    void wall_forces(double& max_overlap);
+    void kick(double half_dt);
+    void predict_velocities(double half_dt);
+
+    std::vector<Species> species_;
+    ContactTable contacts_;
+    DemSettings settings_;
+    Particles p_;
+    NeighborList list_;
+    std::vector<double> wall_history_;  // 18 per particle
+    std::vector<double> buffers_;       // per-thread force buffers (threads > 1)
+    std::array<std::vector<double>, 6> pred_;  // v and ω predicted at t+Δt for the dashpots
+    double dt_ = 0.0;
+    double time_ = 0.0;
+    DemCounters counters_;
+    int threads_ = 1;
+};
+
+}  // namespace mlf::dpm

@@ -1,0 +1,138 @@
+#include "dpm/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+
+namespace mlf::dpm {
+
+void NeighborList::configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3]) {
+    if (!(skin > 0.0)) throw InputError(fmt::format("neighbour skin {} m must be positive", skin));
+    skin_ = skin;
+    cell_ = max_diameter + skin;
+    for (int a = 0; a < 3; ++a) {
+        lo_[a] = box_lo[a];
+        nc_[a] = std::max(1, static_cast<int>(std::floor((box_hi[a] - box_lo[a]) / cell_)));
+    }
+    builds_ = 0;
+}
+
+bool NeighborList::needs_rebuild(const Particles& p, int threads) const {
+    if (x0_.size() != p.size()) return true;
+    const double limit2 = 0.25 * skin_ * skin_;
+    const std::size_t n = p.size();
+    bool rebuild = false;
+#pragma omp parallel for reduction(|| : rebuild) schedule(static) num_threads(threads) if (threads > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+        rebuild = rebuild || (dx * dx + dy * dy + dz * dz > limit2);
+    }
+    return rebuild;
+}
+
+namespace {
+struct OldPair {
+    std::uint32_t a, b;
+    double h[3];
+};
+}  // namespace
+
+void NeighborList::rebuild(Particles& p, std::vector<double>& wall_history) {
+    const std::size_t n = p.size();
+    const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
+    // 1. Bin by cell (counting sort) to get the new order.
+    cell_of_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        int c[3];
+        const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+        for (int a = 0; a < 3; ++a)
+            c[a] = std::clamp(static_cast<int>(std::floor((pos[a] - lo_[a]) / cell_)), 0, nc_[a] - 1);
+        cell_of_[i] = static_cast<std::uint32_t>(c[0] + nc_[0] * (c[1] + nc_[1] * static_cast<std::size_t>(c[2])));
+    }
+    cell_start_.assign(ncell + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+    for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+    order_.resize(n);
+    {
+        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::uint32_t> new_index(n);
+    for (std::size_t a = 0; a < n; ++a) new_index[order_[a]] = static_cast<std::uint32_t>(a);
+
+    // 2. Collect the live pair histories in new indices (only pairs with a spring carry over).
+    std::vector<OldPair> old;
+    if (offsets_.size() == n + 1) {
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::uint32_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
+                const double* h = &history_[3 * e];
+                if (h[0] == 0.0 && h[1] == 0.0 && h[2] == 0.0) continue;
+                std::uint32_t a = new_index[i], b = new_index[neighbors_[e]];
+                double s = 1.0;
+                if (a > b) std::swap(a, b), s = -1.0;  // ξ is stored as seen from the lower index
+                old.push_back({a, b, {s * h[0], s * h[1], s * h[2]}});
+            }
+        std::sort(old.begin(), old.end(), [](const OldPair& l, const OldPair& r) {
+            return l.a != r.a ? l.a < r.a : l.b < r.b;
+        });
+    }
+
+    // 3. Reorder particles, their wall histories, and the cell membership.
+    p.permute(order_);
+    {
+        std::vector<double> wh(wall_history.size());
+        for (std::size_t a = 0; a < n; ++a)
+            std::copy_n(&wall_history[18 * order_[a]], 18, &wh[18 * a]);
+        wall_history.swap(wh);
+        std::vector<std::uint32_t> cells(n);
+        for (std::size_t a = 0; a < n; ++a) cells[a] = cell_of_[order_[a]];
+        cell_of_.swap(cells);
+    }
+
+    // 4. Half list: for particle a, every b > a within r_a + r_b + skin in the 27 surrounding cells.
+    offsets_.assign(n + 1, 0);
+    neighbors_.clear();
+    neighbors_.reserve(n * 8);
+    std::vector<std::uint32_t> row;
+    for (std::size_t a = 0; a < n; ++a) {
+        row.clear();
+        const std::uint32_t c = cell_of_[a];
+        const int cx = static_cast<int>(c % nc_[0]), cy = static_cast<int>((c / nc_[0]) % nc_[1]),
+                  cz = static_cast<int>(c / (static_cast<std::size_t>(nc_[0]) * nc_[1]));
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int X = cx + dx, Y = cy + dy, Z = cz + dz;
+                    if (X < 0 || Y < 0 || Z < 0 || X >= nc_[0] || Y >= nc_[1] || Z >= nc_[2]) continue;
+                    const std::size_t nb = X + nc_[0] * (Y + nc_[1] * static_cast<std::size_t>(Z));
+                    for (std::uint32_t b = cell_start_[nb]; b < cell_start_[nb + 1]; ++b) {
+                        if (b <= a) continue;
+                        const double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+                        const double cut = p.radius[a] + p.radius[b] + skin_;
+                        if (rx * rx + ry * ry + rz * rz < cut * cut) row.push_back(b);
+                    }
+                }
+        std::sort(row.begin(), row.end());
+        neighbors_.insert(neighbors_.end(), row.begin(), row.end());
+        offsets_[a + 1] = static_cast<std::uint32_t>(neighbors_.size());
+    }
+
+    // 5. Histories: merge the sorted old pairs into the sorted new rows.
+    history_.assign(3 * neighbors_.size(), 0.0);
+    std::size_t o = 0;
+    for (std::size_t a = 0; a < n && o < old.size(); ++a) {
+        std::uint32_t e = offsets_[a];
+        while (o < old.size() && old[o].a == a) {
+            while (e < offsets_[a + 1] && neighbors_[e] < old[o].b) ++e;
+            if (e < offsets_[a + 1] && neighbors_[e] == old[o].b) std::copy_n(old[o].h, 3, &history_[3 * e]);
+            ++o;
+        }
+    }
+    x0_ = p.x, y0_ = p.y, z0_ = p.z;
+    ++builds_;
+}
+
+}  // namespace mlf::dpm

@@ -1,0 +1,44 @@
+#pragma once
+// Neighbour search: linked cells (cell edge ≥ d_max + skin) build a half Verlet list of every pair
+// closer than r_i + r_j + skin; the list stays valid while no particle has moved more than skin/2
+// since the build (REFERENCE.md §4), which the caller checks with needs_rebuild().
+//
+// A rebuild also sorts the particles by linked cell (spatial locality for the force kernel) and
+// carries each contact's tangential spring ξ over to the new list, so the contact history survives
+// both the reordering and the rebuild. ξ is stored for the pair (i, j), i < j, as seen from i.
+#include <cstdint>
+#include <vector>
+
+#include "dpm/particles.hpp"
+
+namespace mlf::dpm {
+
+class NeighborList {
+public:
+    void configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3]);
+
+    // Sorts `p` by cell, rebuilds the list and remaps the pair and wall histories.
+    // `wall_history` holds 18 doubles per particle (3 per box wall) and is permuted with `p`.
+    void rebuild(Particles& p, std::vector<double>& wall_history);
+    bool needs_rebuild(const Particles& p, int threads) const;
+
+    std::size_t pair_count() const { return neighbors_.size(); }
+    const std::vector<std::uint32_t>& offsets() const { return offsets_; }  // size N+1
+    const std::vector<std::uint32_t>& neighbors() const { return neighbors_; }
+    std::vector<double>& history() { return history_; }  // 3 per pair entry
+    long builds() const { return builds_; }
+    double skin() const { return skin_; }
+
+private:
+    double skin_ = 0.0;
+    double cell_ = 0.0;
+    double lo_[3] = {0, 0, 0};
+    int nc_[3] = {1, 1, 1};
+    std::vector<std::uint32_t> offsets_, neighbors_;
+    std::vector<double> history_;
+    std::vector<double> x0_, y0_, z0_;
+    std::vector<std::uint32_t> cell_start_, cell_of_, order_;
+    long builds_ = 0;
+};
+
+}  // namespace mlf::dpm
