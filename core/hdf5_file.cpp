@@ -1,10 +1,10 @@
 #include "core/hdf5_file.hpp"
 
-#include <algorithm>
-#include <numeric>
-
 #include <H5Cpp.h>
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -45,7 +45,9 @@ std::size_t element_count(const Shape& shape) {
     return std::accumulate(shape.begin(), shape.end(), std::size_t{1}, std::multiplies<>());
 }
 
-std::vector<hsize_t> to_hsize(const Shape& shape) { return {shape.begin(), shape.end()}; }
+std::vector<hsize_t> to_hsize(const Shape& shape) {
+    return {shape.begin(), shape.end()};
+}
 
 H5::DataSpace make_space(const Shape& shape) {
     if (shape.empty()) return H5::DataSpace(H5S_SCALAR);
@@ -60,7 +62,9 @@ Shape shape_of(const H5::DataSpace& space) {
     return {dims.begin(), dims.end()};
 }
 
-H5::StrType variable_string() { return H5::StrType(H5::PredType::C_S1, H5T_VARIABLE); }
+H5::StrType variable_string() {
+    return H5::StrType(H5::PredType::C_S1, H5T_VARIABLE);
+}
 
 H5::LinkCreatPropList with_parents() {
     H5::LinkCreatPropList lcpl;
@@ -87,6 +91,18 @@ auto guard_write(const std::string& where, F&& fn) {
     }
 }
 
+// HDF5 1.10.7+ locks every file it opens (exclusive while writing), so a viewer cannot open a
+// series until the run ends. We never lock: whole files appear atomically by rename and a growing
+// series is flushed after each step, so the lock would protect nothing that matters; and within
+// one process HDF5 only shares an open file between handles with the same locking setting, so
+// every open here uses this one property list.
+H5::FileAccPropList unlocked_access() {
+    H5::FileAccPropList fapl;
+    if (H5Pset_file_locking(fapl.getId(), false, true) < 0)
+        throw std::runtime_error("cannot switch off HDF5 file locking");
+    return fapl;
+}
+
 }  // namespace
 
 // --- file -----------------------------------------------------------------------------------
@@ -105,8 +121,10 @@ Hdf5File::~Hdf5File() {
 Hdf5File Hdf5File::create(const std::filesystem::path& file) {
     silence_hdf5();
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-    auto handle = guard_write(fmt::format("HDF5 file '{}'", file.string()),
-                              [&] { return std::make_unique<H5::H5File>(file.string(), H5F_ACC_TRUNC); });
+    auto handle = guard_write(fmt::format("HDF5 file '{}'", file.string()), [&] {
+        return std::make_unique<H5::H5File>(file.string(), H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT,
+                                            unlocked_access());
+    });
     Hdf5File out(file, std::move(handle));
     out.set_attribute("/", "format_version", kHdf5FormatVersion);
     out.set_attribute("/", "producer", "mlf " + program_version());
@@ -118,7 +136,9 @@ Hdf5File Hdf5File::open_read(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file))
         throw InputError(fmt::format("HDF5 file '{}' does not exist", file.string()));
     try {
-        return Hdf5File(file, std::make_unique<H5::H5File>(file.string(), H5F_ACC_RDONLY));
+        return Hdf5File(
+            file, std::make_unique<H5::H5File>(file.string(), H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT,
+                                               unlocked_access()));
     } catch (const H5::Exception& e) {
         bool signature = false;
         try {
@@ -126,8 +146,10 @@ Hdf5File Hdf5File::open_read(const std::filesystem::path& file) {
         } catch (const H5::Exception&) {
         }
         if (!signature)
-            throw InputError(fmt::format("'{}' is not an HDF5 file (no HDF5 signature; another format?)", file.string()));
-        throw InputError(fmt::format("'{}' is a damaged HDF5 file (truncated or corrupt): {}", file.string(), detail(e)));
+            throw InputError(
+                fmt::format("'{}' is not an HDF5 file (no HDF5 signature; another format?)", file.string()));
+        throw InputError(
+            fmt::format("'{}' is a damaged HDF5 file (truncated or corrupt): {}", file.string(), detail(e)));
     }
 }
 
@@ -136,9 +158,12 @@ Hdf5File Hdf5File::open_read_write(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file))
         throw InputError(fmt::format("HDF5 file '{}' does not exist", file.string()));
     try {
-        return Hdf5File(file, std::make_unique<H5::H5File>(file.string(), H5F_ACC_RDWR));
+        return Hdf5File(
+            file, std::make_unique<H5::H5File>(file.string(), H5F_ACC_RDWR, H5::FileCreatPropList::DEFAULT,
+                                               unlocked_access()));
     } catch (const H5::Exception& e) {
-        throw InputError(fmt::format("cannot open '{}' for writing as an HDF5 file: {}", file.string(), detail(e)));
+        throw InputError(
+            fmt::format("cannot open '{}' for writing as an HDF5 file: {}", file.string(), detail(e)));
     }
 }
 
@@ -225,10 +250,10 @@ void Hdf5File::write_any(const std::string& dataset, const void* data, std::size
     if (units.empty())
         throw std::invalid_argument(where(name) + ": every dataset needs units (\"1\" if dimensionless)");
     if (element_count(shape) != count)
-        throw std::invalid_argument(fmt::format("{}: {} values do not fill shape [{}]", where(name), count,
-                                                fmt::join(shape, ", ")));
+        throw std::invalid_argument(
+            fmt::format("{}: {} values do not fill shape [{}]", where(name), count, fmt::join(shape, ", ")));
     if (exists(name)) throw std::runtime_error(where(name) + ": already exists");
-    const H5::PredType& type = !integer ? H5::PredType::NATIVE_DOUBLE
+    const H5::PredType& type = !integer     ? H5::PredType::NATIVE_DOUBLE
                                : bytes == 8 ? H5::PredType::NATIVE_INT64
                                             : H5::PredType::NATIVE_INT32;
     guard_write(where(name), [&] {
@@ -294,7 +319,8 @@ Hdf5Dataset<std::int64_t> Hdf5File::read_integers(const std::string& dataset) co
 
 void Hdf5File::with_object(const std::string& object, const std::function<void(H5::H5Object&)>& fn) const {
     const std::string name = absolute_name(object);
-    if (!exists(name)) throw InputError(fmt::format("HDF5 file '{}' has no object '{}'", path_.string(), name));
+    if (!exists(name))
+        throw InputError(fmt::format("HDF5 file '{}' has no object '{}'", path_.string(), name));
     if (is_dataset(name)) {
         H5::DataSet d = handle().openDataSet(name);
         fn(d);
@@ -342,17 +368,20 @@ void Hdf5File::set_attribute(const std::string& object, const std::string& name,
     });
 }
 
-void Hdf5File::set_attribute(const std::string& object, const std::string& name, std::span<const double> values) {
+void Hdf5File::set_attribute(const std::string& object, const std::string& name,
+                             std::span<const double> values) {
     guard_write(where(object) + " attribute '" + name + "'", [&] {
         with_object(object, [&](H5::H5Object& obj) {
-            replace_attribute(obj, name, H5::PredType::NATIVE_DOUBLE, make_space({values.size()}), values.data());
+            replace_attribute(obj, name, H5::PredType::NATIVE_DOUBLE, make_space({values.size()}),
+                              values.data());
         });
     });
 }
 
 bool Hdf5File::has_attribute(const std::string& object, const std::string& name) const {
     bool found = false;
-    guard_read(where(object), [&] { with_object(object, [&](H5::H5Object& obj) { found = obj.attrExists(name); }); });
+    guard_read(where(object),
+               [&] { with_object(object, [&](H5::H5Object& obj) { found = obj.attrExists(name); }); });
     return found;
 }
 
@@ -414,8 +443,8 @@ std::int64_t Hdf5File::integer_attribute(const std::string& object, const std::s
 
 // --- time series ----------------------------------------------------------------------------
 
-Hdf5Series Hdf5File::create_series(const std::string& dataset, const Shape& row_shape, const std::string& units,
-                                   std::size_t chunk_rows) {
+Hdf5Series Hdf5File::create_series(const std::string& dataset, const Shape& row_shape,
+                                   const std::string& units, std::size_t chunk_rows) {
     const std::string name = absolute_name(dataset);
     if (units.empty())
         throw std::invalid_argument(where(name) + ": every dataset needs units (\"1\" if dimensionless)");
@@ -430,8 +459,8 @@ Hdf5Series Hdf5File::create_series(const std::string& dataset, const Shape& row_
         H5::DSetCreatPropList dcpl;
         dcpl.setChunk(static_cast<int>(chunk.size()), chunk.data());
         H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), max_dims.data());
-        return std::make_unique<H5::DataSet>(handle().createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, dcpl,
-                                                                    H5::DSetAccPropList::DEFAULT, with_parents()));
+        return std::make_unique<H5::DataSet>(handle().createDataSet(
+            name, H5::PredType::NATIVE_DOUBLE, space, dcpl, H5::DSetAccPropList::DEFAULT, with_parents()));
     });
     set_attribute(name, "units", units);
     return Hdf5Series(path_, name, std::move(d), row_shape, 0);
@@ -453,23 +482,28 @@ Hdf5Series Hdf5File::open_series(const std::string& dataset) {
 
 Hdf5Series::Hdf5Series(std::filesystem::path file, std::string name, std::unique_ptr<H5::DataSet> dataset,
                        Shape row_shape, std::size_t rows)
-    : file_(std::move(file)), name_(std::move(name)), dataset_(std::move(dataset)), row_shape_(std::move(row_shape)),
-      row_size_(element_count(row_shape_)), rows_(rows) {}
+    : file_(std::move(file)),
+      name_(std::move(name)),
+      dataset_(std::move(dataset)),
+      row_shape_(std::move(row_shape)),
+      row_size_(element_count(row_shape_)),
+      rows_(rows) {}
 Hdf5Series::Hdf5Series(Hdf5Series&&) noexcept = default;
 Hdf5Series& Hdf5Series::operator=(Hdf5Series&&) noexcept = default;
 Hdf5Series::~Hdf5Series() = default;
 
 void Hdf5Series::append(double value) {
     if (!row_shape_.empty())
-        throw std::invalid_argument(fmt::format("series '{}' in '{}' has rows of {} values, got a scalar", name_,
-                                                file_.string(), row_size_));
+        throw std::invalid_argument(fmt::format("series '{}' in '{}' has rows of {} values, got a scalar",
+                                                name_, file_.string(), row_size_));
     append(std::span<const double>(&value, 1));
 }
 
 void Hdf5Series::append(std::span<const double> row) {
     const std::string where = fmt::format("HDF5 file '{}', series '{}'", file_.string(), name_);
     if (row.size() != row_size_)
-        throw std::invalid_argument(fmt::format("{}: row of {} values, {} expected", where, row.size(), row_size_));
+        throw std::invalid_argument(
+            fmt::format("{}: row of {} values, {} expected", where, row.size(), row_size_));
     guard_write(where, [&] {
         std::vector<hsize_t> dims{rows_ + 1}, offset{rows_}, count{1};
         for (std::size_t n : row_shape_) {

@@ -40,8 +40,11 @@ struct Hdf5Dataset {
 class Hdf5Series;
 
 class Hdf5File {
-public:
+  public:
     // Creates (truncating) a file and writes `/format_version` and `/producer`.
+    // Files are opened without HDF5's file lock (1.10.7+), so ParaView or h5py can look at a series
+    // while the run still writes it: they see the steps flushed so far (a read that coincides with
+    // a write may fail and can simply be repeated). Whole files appear atomically by rename.
     static Hdf5File create(const std::filesystem::path& file);
     // Opens an existing file; throws InputError if it is missing or not a readable HDF5 file.
     static Hdf5File open_read(const std::filesystem::path& file);
@@ -95,7 +98,7 @@ public:
                              std::size_t chunk_rows = 64);
     Hdf5Series open_series(const std::string& dataset);
 
-private:
+  private:
     friend class Hdf5Series;
     Hdf5File(std::filesystem::path file, std::unique_ptr<H5::H5File> handle);
     H5::H5File& handle() const;
@@ -113,7 +116,7 @@ private:
 // One extendable dataset; append() adds a row and flushes the file so a crashed run keeps every
 // completed row.
 class Hdf5Series {
-public:
+  public:
     Hdf5Series(Hdf5Series&&) noexcept;
     Hdf5Series& operator=(Hdf5Series&&) noexcept;
     ~Hdf5Series();
@@ -123,7 +126,7 @@ public:
     std::size_t size() const { return rows_; }  // rows written so far
     const Shape& row_shape() const { return row_shape_; }
 
-private:
+  private:
     friend class Hdf5File;
     Hdf5Series(std::filesystem::path file, std::string name, std::unique_ptr<H5::DataSet> dataset,
                Shape row_shape, std::size_t rows);

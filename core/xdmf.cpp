@@ -1,9 +1,9 @@
 #include "core/xdmf.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "core/atomic_file.hpp"
 
@@ -14,8 +14,11 @@ namespace {
 // Names go unescaped into XML attributes and HDF5 paths, so keep them to a safe alphabet.
 void check_name(const std::string& name, const std::string& what) {
     bool ok = !name.empty();
-    for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
-    if (!ok) throw std::invalid_argument(fmt::format("{} '{}' must be non-empty letters, digits, '_', '-', '.'", what, name));
+    for (char c : name)
+        ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
+    if (!ok)
+        throw std::invalid_argument(
+            fmt::format("{} '{}' must be non-empty letters, digits, '_', '-', '.'", what, name));
 }
 
 // Validates before any file is created, so a bad call leaves nothing behind.
@@ -29,20 +32,31 @@ RectilinearGrid validated(RectilinearGrid grid) {
     return grid;
 }
 
-std::string dims_text(const Shape& dims) { return fmt::format("{}", fmt::join(dims, " ")); }
+std::string dims_text(const Shape& dims) {
+    return fmt::format("{}", fmt::join(dims, " "));
+}
 
 // Shortest text that reads back to the same double.
-std::string exact(double value) { return fmt::format("{}", value); }
+std::string exact(double value) {
+    return fmt::format("{}", value);
+}
 
-std::string step_name(std::size_t index) { return fmt::format("step_{:06d}", index); }
+std::string step_name(std::size_t index) {
+    return fmt::format("step_{:06d}", index);
+}
 
 const char* attribute_type(int components) {
     switch (components) {
-        case 1: return "Scalar";
-        case 3: return "Vector";
-        case 6: return "Tensor6";
-        case 9: return "Tensor";
-        default: return nullptr;
+        case 1:
+            return "Scalar";
+        case 3:
+            return "Vector";
+        case 6:
+            return "Tensor6";
+        case 9:
+            return "Tensor";
+        default:
+            return nullptr;
     }
 }
 
@@ -51,8 +65,10 @@ void check_axis(const std::vector<double>& nodes, char axis) {
         throw std::invalid_argument(fmt::format("grid: {} needs at least two nodes (one cell)", axis));
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         if (!std::isfinite(nodes[i]) || (i > 0 && !(nodes[i] > nodes[i - 1])))
-            throw std::invalid_argument(fmt::format("grid: {} nodes must be finite and strictly increasing "
-                                                    "(node {} is {})", axis, i, nodes[i]));
+            throw std::invalid_argument(
+                fmt::format("grid: {} nodes must be finite and strictly increasing "
+                            "(node {} is {})",
+                            axis, i, nodes[i]));
     }
 }
 
@@ -60,22 +76,26 @@ void check_axis(const std::vector<double>& nodes, char axis) {
 
 std::string xdmf_hdf_item(const Shape& dims, const std::string& number_type, int precision,
                           const std::string& h5_file, const std::string& dataset) {
-    return fmt::format(R"(<DataItem Dimensions="{}" NumberType="{}" Precision="{}" Format="HDF">{}:{}</DataItem>)",
-                       dims_text(dims), number_type, precision, h5_file, dataset);
+    return fmt::format(
+        R"(<DataItem Dimensions="{}" NumberType="{}" Precision="{}" Format="HDF">{}:{}</DataItem>)",
+        dims_text(dims), number_type, precision, h5_file, dataset);
 }
 
 std::string XdmfTemporalCollection::text() const {
-    std::string out = "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
-                      "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-                      "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
-                      "  <Domain>\n";
+    std::string out =
+        "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+        "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+        "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+        "  <Domain>\n";
     out += fmt::format("    <Grid Name=\"{}\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name_);
     for (const auto& g : grids_) out += g;
     out += "    </Grid>\n  </Domain>\n</Xdmf>\n";
     return out;
 }
 
-void XdmfTemporalCollection::save(const std::filesystem::path& xmf) const { write_file_atomic(xmf, text()); }
+void XdmfTemporalCollection::save(const std::filesystem::path& xmf) const {
+    write_file_atomic(xmf, text());
+}
 
 void RectilinearGrid::validate() const {
     check_axis(x_nodes, 'x');
@@ -85,9 +105,13 @@ void RectilinearGrid::validate() const {
 
 // --- fields ---------------------------------------------------------------------------------
 
-FieldSeriesWriter::FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid, const std::string& stem)
-    : grid_(validated(std::move(grid))), h5_path_(dir / (checked_stem(stem) + ".h5")), xmf_path_(dir / (stem + ".xmf")),
-      h5_(Hdf5File::create(dir / (stem + ".h5"))), xmf_(stem) {
+FieldSeriesWriter::FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid,
+                                     const std::string& stem)
+    : grid_(validated(std::move(grid))),
+      h5_path_(dir / (checked_stem(stem) + ".h5")),
+      xmf_path_(dir / (stem + ".xmf")),
+      h5_(Hdf5File::create(dir / (stem + ".h5"))),
+      xmf_(stem) {
     h5_.set_attribute("/", "content", "cell fields on a rectilinear grid, C order [z][y][x][component]");
     h5_.write("/grid/x", std::span<const double>(grid_.x_nodes), {grid_.x_nodes.size()}, "m");
     h5_.write("/grid/y", std::span<const double>(grid_.y_nodes), {grid_.y_nodes.size()}, "m");
@@ -101,13 +125,14 @@ void FieldSeriesWriter::write_step(double time, const CellFields& fields) {
     for (const auto& [name, f] : fields) {
         check_name(name, "field name");
         if (!attribute_type(f.components))
-            throw std::invalid_argument(fmt::format("field '{}': {} components (1, 3, 6 or 9 allowed)", name,
-                                                    f.components));
+            throw std::invalid_argument(
+                fmt::format("field '{}': {} components (1, 3, 6 or 9 allowed)", name, f.components));
         const std::size_t expected = grid_.cell_count() * static_cast<std::size_t>(f.components);
         if (f.values.size() != expected)
-            throw std::invalid_argument(fmt::format("field '{}': {} values, the grid {}x{}x{} with {} components "
-                                                    "needs {}", name, f.values.size(), grid_.nx(), grid_.ny(),
-                                                    grid_.nz(), f.components, expected));
+            throw std::invalid_argument(fmt::format(
+                "field '{}': {} values, the grid {}x{}x{} with {} components "
+                "needs {}",
+                name, f.values.size(), grid_.nx(), grid_.ny(), grid_.nz(), f.components, expected));
         if (f.units.empty()) throw std::invalid_argument(fmt::format("field '{}': units are required", name));
     }
     const std::string step = step_name(xmf_.size());
@@ -124,12 +149,14 @@ void FieldSeriesWriter::write_step(double time, const CellFields& fields) {
     xmf_.save(xmf_path_);
 }
 
-std::string FieldSeriesWriter::step_grid_xml(const std::string& step, double time, const CellFields& fields) const {
+std::string FieldSeriesWriter::step_grid_xml(const std::string& step, double time,
+                                             const CellFields& fields) const {
     const std::string h5 = h5_path_.filename().string();
     const Shape nodes{grid_.z_nodes.size(), grid_.y_nodes.size(), grid_.x_nodes.size()};
     std::string out = fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", step);
     out += fmt::format("        <Time Value=\"{}\"/>\n", exact(time));
-    out += fmt::format("        <Topology TopologyType=\"3DRectMesh\" Dimensions=\"{}\"/>\n", dims_text(nodes));
+    out +=
+        fmt::format("        <Topology TopologyType=\"3DRectMesh\" Dimensions=\"{}\"/>\n", dims_text(nodes));
     out += "        <Geometry GeometryType=\"VXVYVZ\">\n";
     out += "          " + xdmf_hdf_item({nodes[2]}, "Float", 8, h5, "/grid/x") + "\n";
     out += "          " + xdmf_hdf_item({nodes[1]}, "Float", 8, h5, "/grid/y") + "\n";
@@ -150,7 +177,9 @@ std::string FieldSeriesWriter::step_grid_xml(const std::string& step, double tim
 // --- particles ------------------------------------------------------------------------------
 
 ParticleSeriesWriter::ParticleSeriesWriter(const std::filesystem::path& dir, const std::string& stem)
-    : h5_path_(dir / (checked_stem(stem) + ".h5")), xmf_path_(dir / (stem + ".xmf")), h5_(Hdf5File::create(dir / (stem + ".h5"))),
+    : h5_path_(dir / (checked_stem(stem) + ".h5")),
+      xmf_path_(dir / (stem + ".xmf")),
+      h5_(Hdf5File::create(dir / (stem + ".h5"))),
       xmf_(stem) {
     h5_.set_attribute("/", "content", "particle sets: x (N x 3), v (N x 3), r, id, species per step");
     h5_.flush();
@@ -158,13 +187,15 @@ ParticleSeriesWriter::ParticleSeriesWriter(const std::filesystem::path& dir, con
 
 void ParticleSeriesWriter::write_step(double time, std::span<const double> positions,
                                       std::span<const double> velocities, std::span<const double> radii,
-                                      std::span<const std::int64_t> ids, std::span<const std::int32_t> species) {
+                                      std::span<const std::int64_t> ids,
+                                      std::span<const std::int32_t> species) {
     if (!std::isfinite(time)) throw std::invalid_argument("particle series: time must be finite");
     const std::size_t n = radii.size();
     if (positions.size() != 3 * n || velocities.size() != 3 * n || ids.size() != n || species.size() != n)
-        throw std::invalid_argument(fmt::format("particle series: {} radii but {} position, {} velocity values, {} ids "
-                                                "and {} species (3N, 3N, N, N expected)", n, positions.size(),
-                                                velocities.size(), ids.size(), species.size()));
+        throw std::invalid_argument(
+            fmt::format("particle series: {} radii but {} position, {} velocity values, {} ids "
+                        "and {} species (3N, 3N, N, N expected)",
+                        n, positions.size(), velocities.size(), ids.size(), species.size()));
     const std::string step = step_name(xmf_.size());
     const std::string g = "/" + step;
     h5_.create_group(g);
@@ -186,14 +217,15 @@ std::string ParticleSeriesWriter::step_grid_xml(const std::string& step, double 
     const std::string g = "/" + step;
     std::string out = fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", step);
     out += fmt::format("        <Time Value=\"{}\"/>\n", exact(time));
-    out += fmt::format("        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n",
-                       n);
+    out += fmt::format(
+        "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", n);
     out += "        <Geometry GeometryType=\"XYZ\">\n";
     out += "          " + xdmf_hdf_item({n, 3}, "Float", 8, h5, g + "/x") + "\n";
     out += "        </Geometry>\n";
-    const auto attribute = [&](const char* name, const char* type, const Shape& dims, const char* number, int bytes,
-                               const std::string& dataset) {
-        out += fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n", name, type);
+    const auto attribute = [&](const char* name, const char* type, const Shape& dims, const char* number,
+                               int bytes, const std::string& dataset) {
+        out +=
+            fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n", name, type);
         out += "          " + xdmf_hdf_item(dims, number, bytes, h5, dataset) + "\n";
         out += "        </Attribute>\n";
     };

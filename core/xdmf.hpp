@@ -29,14 +29,14 @@ std::string xdmf_hdf_item(const Shape& dims, const std::string& number_type, int
 
 // A temporal collection of per-step <Grid> elements, saved as a whole .xmf document.
 class XdmfTemporalCollection {
-public:
+  public:
     explicit XdmfTemporalCollection(std::string name) : name_(std::move(name)) {}
     void add_step(std::string grid_xml) { grids_.push_back(std::move(grid_xml)); }
     std::size_t size() const { return grids_.size(); }
     std::string text() const;
     void save(const std::filesystem::path& xmf) const;  // atomic
 
-private:
+  private:
     std::string name_;
     std::vector<std::string> grids_;
 };
@@ -63,9 +63,10 @@ using CellFields = std::map<std::string, CellField>;
 
 // fields.h5 + fields.xmf: /grid/{x,y,z} node coordinates and /step_NNNNNN/<name> per step.
 class FieldSeriesWriter {
-public:
+  public:
     // Creates (truncating) DIR/<stem>.h5 and writes the grid; <stem>.xmf appears with the first step.
-    FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid, const std::string& stem = "fields");
+    FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid,
+                      const std::string& stem = "fields");
 
     void write_step(double time, const CellFields& fields);
     std::size_t steps() const { return xmf_.size(); }
@@ -73,7 +74,7 @@ public:
     const std::filesystem::path& xmf_path() const { return xmf_path_; }
     const RectilinearGrid& grid() const { return grid_; }
 
-private:
+  private:
     std::string step_grid_xml(const std::string& step, double time, const CellFields& fields) const;
 
     RectilinearGrid grid_;
@@ -84,7 +85,7 @@ private:
 
 // particles.h5 + particles.xmf: /step_NNNNNN/{x (N×3, m), v (N×3, m/s), r (N, m), id, species}.
 class ParticleSeriesWriter {
-public:
+  public:
     explicit ParticleSeriesWriter(const std::filesystem::path& dir, const std::string& stem = "particles");
 
     // positions and velocities are N×3 in row order (x0 y0 z0 x1 ...); N may change between steps.
@@ -95,7 +96,7 @@ public:
     const std::filesystem::path& h5_path() const { return h5_path_; }
     const std::filesystem::path& xmf_path() const { return xmf_path_; }
 
-private:
+  private:
     std::string step_grid_xml(const std::string& step, double time, std::size_t n) const;
 
     std::filesystem::path h5_path_, xmf_path_;

@@ -1,10 +1,9 @@
-#include "core/atomic_file.hpp"
+#include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include <gtest/gtest.h>
-
+#include "core/atomic_file.hpp"
 #include "tests/core/scratch_dir.hpp"
 
 namespace mlf {

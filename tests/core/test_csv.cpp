@@ -1,10 +1,9 @@
-#include "core/csv.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
-#include <gtest/gtest.h>
-
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "tests/core/scratch_dir.hpp"
 
@@ -51,8 +50,9 @@ TEST_F(CsvTest, BadCellNamesSourceRowAndColumn) {
     EXPECT_NE(msg.find("'F_d'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("oops"), std::string::npos) << msg;
     EXPECT_EQ(t.numbers("phi"), (std::vector<double>{0.1, 0.2}));
-    EXPECT_NE(input_error([&] { parse_csv("a,b\n1,2\ninf,3\n", "x.csv").numbers("a", "x.csv"); }).find("row 2"),
-              std::string::npos);  // not finite
+    EXPECT_NE(
+        input_error([&] { parse_csv("a,b\n1,2\ninf,3\n", "x.csv").numbers("a", "x.csv"); }).find("row 2"),
+        std::string::npos);  // not finite
 }
 
 TEST_F(CsvTest, ShapeErrorsAndMissingColumns) {

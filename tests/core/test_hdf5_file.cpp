@@ -1,13 +1,12 @@
-#include "core/hdf5_file.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
 
-#include <gtest/gtest.h>
-
 #include "core/errors.hpp"
+#include "core/hdf5_file.hpp"
 #include "tests/core/scratch_dir.hpp"
 
 namespace mlf {
@@ -22,7 +21,8 @@ bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
 // Values that a lossy path (text, float, rounding) would change.
 std::vector<double> awkward_values(std::size_t n) {
     std::vector<double> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = std::sin(1.0 + static_cast<double>(i)) / 3.0 * std::pow(10.0, i % 7);
+    for (std::size_t i = 0; i < n; ++i)
+        v[i] = std::sin(1.0 + static_cast<double>(i)) / 3.0 * std::pow(10.0, i % 7);
     v[0] = -0.0;
     v[1] = std::numeric_limits<double>::denorm_min();
     v[2] = std::numeric_limits<double>::max();
@@ -127,7 +127,8 @@ TEST_F(Hdf5Test, GroupsByPathExistAndList) {
     EXPECT_FALSE(h5.is_dataset("/a/b"));
     EXPECT_EQ(h5.list("/a"), (std::vector<std::string>{"b", "x"}));
     EXPECT_THROW(h5.create_group("/a/x"), std::runtime_error);
-    EXPECT_THROW(h5.write("/a/x", std::vector<double>{2}, {1}, "m"), std::runtime_error);  // no silent overwrite
+    EXPECT_THROW(h5.write("/a/x", std::vector<double>{2}, {1}, "m"),
+                 std::runtime_error);  // no silent overwrite
 }
 
 TEST_F(Hdf5Test, WritesNeedUnitsAndMatchingShape) {
@@ -165,7 +166,8 @@ TEST_F(Hdf5Test, GarbageFileIsInputErrorNamingFileWithoutHdf5Noise) {
     EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;
     EXPECT_NE(msg.find("not an HDF5 file"), std::string::npos) << msg;
     EXPECT_EQ(noise, "");  // H5::Exception::dontPrint() is in effect
-    EXPECT_NE(message_of([&] { Hdf5File::open_read(dir() / "absent.h5"); }).find("absent.h5"), std::string::npos);
+    EXPECT_NE(message_of([&] { Hdf5File::open_read(dir() / "absent.h5"); }).find("absent.h5"),
+              std::string::npos);
 }
 
 TEST_F(Hdf5Test, TruncatedFileIsInputErrorNamingFile) {
@@ -228,6 +230,8 @@ TEST_F(Hdf5Test, AppendedRowsAreReadableWhileTheWriterIsStillOpen) {
     s.append(2.5);
     // A copy of the file as it is on disk now, as a crash would leave it.
     std::filesystem::copy_file(file, dir() / "snapshot.h5");
+    EXPECT_EQ(Hdf5File::open_read(file).read_reals("/e").values,
+              (std::vector<double>{1.5, 2.5}));  // in place
     const auto snap = Hdf5File::open_read(dir() / "snapshot.h5");
     EXPECT_EQ(snap.read_reals("/e").values, (std::vector<double>{1.5, 2.5}));
 }

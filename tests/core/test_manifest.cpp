@@ -1,10 +1,9 @@
-#include "core/manifest.hpp"
+#include <gtest/gtest.h>
 
 #include <fstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/manifest.hpp"
 #include "tests/core/scratch_dir.hpp"
 
 namespace mlf {

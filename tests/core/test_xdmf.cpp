@@ -1,13 +1,13 @@
-#include "core/xdmf.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
-#include <fmt/format.h>
-#include <gtest/gtest.h>
-
 #include "core/strings.hpp"
+#include "core/xdmf.hpp"
 #include "tests/core/scratch_dir.hpp"
 
 namespace mlf {
@@ -114,6 +114,11 @@ TEST_F(XdmfTest, XmfIsCompleteAfterEveryStep) {
     const std::string after_one = read_text(writer.xmf_path());
     EXPECT_NE(after_one.find("</Xdmf>"), std::string::npos);
     EXPECT_EQ(check_hdf_references(writer.xmf_path()), 4u);
+    {
+        // A viewer opening the file while the run goes on sees the steps written so far.
+        const auto live = Hdf5File::open_read(writer.h5_path());
+        EXPECT_EQ(live.read_reals("/step_000000/rho").values, rho);
+    }
     writer.write_step(1e-3, {{"rho", {rho, 1, "kg/m^3"}}});
     EXPECT_EQ(check_hdf_references(writer.xmf_path()), 8u);
     for (const auto& e : std::filesystem::directory_iterator(dir()))
@@ -163,14 +168,16 @@ TEST_F(XdmfTest, ParticleSeriesWithChangingCount) {
     for (std::size_t s = 0; s < counts.size(); ++s) EXPECT_EQ(std::stoul(topologies[s][1].str()), counts[s]);
     EXPECT_EQ(all_matches(text, std::regex(R"(GeometryType="XYZ")")).size(), 3u);
     for (const char* name : {"radius", "velocity", "id", "species"})
-        EXPECT_EQ(all_matches(text, std::regex(fmt::format(R"(Attribute Name="{}"[^>]*Center="Node")", name))).size(),
+        EXPECT_EQ(all_matches(text, std::regex(fmt::format(R"(Attribute Name="{}"[^>]*Center="Node")", name)))
+                      .size(),
                   3u)
             << name;
     EXPECT_EQ(check_hdf_references(dir() / "particles.xmf"), 3u * 5u);
 
     const auto h5 = Hdf5File::open_read(dir() / "particles.h5");
     EXPECT_EQ(h5.shape("/step_000001/x"), (Shape{5, 3}));
-    EXPECT_EQ(h5.read_integers("/step_000001/id").values, (std::vector<std::int64_t>{100, 101, 102, 103, 104}));
+    EXPECT_EQ(h5.read_integers("/step_000001/id").values,
+              (std::vector<std::int64_t>{100, 101, 102, 103, 104}));
     EXPECT_EQ(h5.units("/step_000001/v"), "m/s");
     EXPECT_EQ(h5.integer_attribute("/step_000002", "count"), 1);
 
@@ -179,6 +186,50 @@ TEST_F(XdmfTest, ParticleSeriesWithChangingCount) {
     const std::vector<std::int32_t> sp(2);  // wrong length
     EXPECT_THROW(writer.write_step(1.0, three, three, one, ids, sp), std::invalid_argument);
     EXPECT_EQ(writer.steps(), 3u);
+}
+
+// A small deterministic sample for tests/core/paraview_open_check.py, which runs this test with
+// MLF_XDMF_SAMPLE_DIR set and opens the files with ParaView; without the variable it writes to
+// the scratch folder and checks the references like the tests above.
+TEST_F(XdmfTest, ParaViewSample) {
+    const char* env = std::getenv("MLF_XDMF_SAMPLE_DIR");
+    const std::filesystem::path out = env ? std::filesystem::path(env) : dir();
+    const auto grid = small_grid();
+    const std::size_t cells = grid.cell_count();
+    FieldSeriesWriter fields(out, grid);
+    ParticleSeriesWriter particles(out);
+    const std::vector<std::size_t> counts{3, 5, 0, 2};
+    for (std::size_t s = 0; s < counts.size(); ++s) {
+        // phi_s = 0.125 + (cell index in C order) / 64 + s, exact in binary (so FMA contraction
+        // cannot change it); u = (cell, -cell, s).
+        std::vector<double> phi(cells), u(3 * cells);
+        for (std::size_t c = 0; c < cells; ++c) {
+            phi[c] = 0.125 + static_cast<double>(c) / 64.0 + static_cast<double>(s);
+            u[3 * c] = static_cast<double>(c);
+            u[3 * c + 1] = -static_cast<double>(c);
+            u[3 * c + 2] = static_cast<double>(s);
+        }
+        fields.write_step(0.25 * static_cast<double>(s), {{"phi_s", {phi, 1, "1"}}, {"u", {u, 3, "m/s"}}});
+        // particle i of step s: x = (0.1 i, 0.2, 0.01 s), v = (i, 0, -s), r = 1e-3 (i + 1), id = 10 s + i.
+        const std::size_t n = counts[s];
+        std::vector<double> x(3 * n), v(3 * n), r(n);
+        std::vector<std::int64_t> id(n);
+        std::vector<std::int32_t> species(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double di = static_cast<double>(i);
+            x[3 * i] = 0.1 * di;
+            x[3 * i + 1] = 0.2;
+            x[3 * i + 2] = 0.01 * static_cast<double>(s);
+            v[3 * i] = di;
+            v[3 * i + 2] = -static_cast<double>(s);
+            r[i] = 1e-3 * (di + 1);
+            id[i] = static_cast<std::int64_t>(10 * s + i);
+            species[i] = static_cast<std::int32_t>(i % 2);
+        }
+        particles.write_step(0.25 * static_cast<double>(s), x, v, r, id, species);
+    }
+    EXPECT_EQ(check_hdf_references(fields.xmf_path()), counts.size() * 5);
+    EXPECT_EQ(check_hdf_references(particles.xmf_path()), counts.size() * 5);
 }
 
 }  // namespace
