@@ -9,9 +9,10 @@ The test program's ParaViewSample test writes fields.h5/.xmf and particles.h5/.x
 temporary folder (MLF_XDMF_SAMPLE_DIR); this script then opens both files with ParaView's XDMF
 readers (legacy "XDMF Reader", "Xdmf3ReaderS", and whatever OpenDataFile picks) and compares every
 step's geometry and arrays with the values that test wrote (formulas repeated below). Exit status
-0 when every check passes.
+0 when every check passes (the sample folder is then removed; on failure it is kept).
 """
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -129,7 +130,9 @@ def main():
     for kind in ("XDMFReader", "Xdmf3ReaderS", "OpenDataFile"):
         check_fields(kind, os.path.join(out, "fields.xmf"))
         check_particles(kind, os.path.join(out, "particles.xmf"))
-    print("ParaView open check:", "PASSED" if not failures else f"FAILED ({len(failures)} checks)")
+    print("ParaView open check:", "PASSED" if not failures else f"FAILED ({len(failures)} checks), files kept in {out}")
+    if not failures:
+        shutil.rmtree(out)
     return 0 if not failures else 1
 
 
