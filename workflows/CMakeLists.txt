@@ -2,6 +2,7 @@ mlf_add_module(workflows
   SOURCES
     case_schema.cpp
     drag_compare.cpp
+    pipeline.cpp
     plotting.cpp
     report.cpp
     stage_cache.cpp
@@ -26,6 +27,7 @@ foreach(module lbm fitting dpm tfm)
     target_compile_definitions(mlf_workflows PUBLIC MLF_HAVE_${upper})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_${module}.cpp)
       target_sources(mlf PRIVATE cli_${module}.cpp)
+      target_compile_definitions(mlf PRIVATE MLF_HAVE_${upper}_CLI)
     endif()
   endif()
 endforeach()

@@ -1,6 +1,10 @@
 #include "workflows/case_schema.hpp"
 
 #include "workflows/drag_compare.hpp"
+#include "workflows/pipeline.hpp"
+#ifdef MLF_HAVE_FITTING
+#include "fitting/fit_stage.hpp"
+#endif
 
 namespace mlf {
 
@@ -15,7 +19,11 @@ const CaseSchema& case_schema() {
     static const CaseSchema schema = [] {
         CaseSchema s;
         add_output_schema(s);
+#ifdef MLF_HAVE_FITTING
+        fitting::add_fit_schema(s);
+#endif
         add_compare_schema(s);
+        add_workflow_schema(s);
         return s;
     }();
     return schema;

@@ -7,7 +7,8 @@ namespace mlf::cli {
 
 void add_drag_commands(CLI::App& app);
 void add_case_commands(CLI::App& app);
-// Each module's commands; compiled in when the module exists (MLF_HAVE_<MODULE>). A module that
+// Each module's commands; compiled in when workflows/cli_<module>.cpp exists and the module's
+// library does (MLF_HAVE_<MODULE>_CLI). A module that
 // has a benchmark adds it under the existing `bench` subcommand (app.get_subcommand("bench")).
 void add_lbm_commands(CLI::App& app);
 void add_fit_commands(CLI::App& app);

@@ -1,4 +1,5 @@
 // mlf check CASE | mlf run CASE
+#include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "workflows/case_schema.hpp"
 #include "workflows/cli.hpp"
 #include "core/strings.hpp"
+#include "workflows/pipeline.hpp"
 #include "workflows/stages.hpp"
 
 namespace mlf::cli {
@@ -30,15 +32,24 @@ void run_case(const std::string& file, const std::string& out_option, bool resum
         known.push_back(stage.table);
         if (c.root.has_table(stage.table)) to_run.push_back(&stage);
     }
+    std::stable_sort(to_run.begin(), to_run.end(),
+                     [](const Stage* a, const Stage* b) { return pipeline_rank(a->table) < pipeline_rank(b->table); });
     if (to_run.empty())
         throw InputError(fmt::format("{}: the case has no stage table to run (expected one of: {})", file,
                                      join(known, ", ")));
+    if (c.root.has_table("workflow")) pipeline_stage_names(c);  // validates before anything is written
     Timer timer;
     Manifest manifest(run_folder(c, out_option), "mlf run " + file);
     manifest.set_case(to_json(c.root));
     manifest.save();
     spdlog::info("run {}: results in {}", file, manifest.run_dir().string());
-    RunOptions options{resume};
+    if (c.root.has_table("workflow")) {
+        run_pipeline(c, manifest, RunOptions{resume, manifest.run_dir(), true});
+        manifest.add_wall_time("total", timer.seconds());
+        manifest.save();
+        return;
+    }
+    RunOptions options{resume, manifest.run_dir(), false};
     for (const Stage* stage : to_run) {
         Timer stage_timer;
         spdlog::info("stage {}: {}", stage->table, stage->description);

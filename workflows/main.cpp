@@ -30,16 +30,16 @@ int main(int argc, char** argv) {
     bench->require_subcommand(1);
     mlf::cli::add_drag_commands(app);
     mlf::cli::add_case_commands(app);
-#ifdef MLF_HAVE_LBM
+#ifdef MLF_HAVE_LBM_CLI
     mlf::cli::add_lbm_commands(app);
 #endif
-#ifdef MLF_HAVE_FITTING
+#ifdef MLF_HAVE_FITTING_CLI
     mlf::cli::add_fit_commands(app);
 #endif
-#ifdef MLF_HAVE_DPM
+#ifdef MLF_HAVE_DPM_CLI
     mlf::cli::add_dpm_commands(app);
 #endif
-#ifdef MLF_HAVE_TFM
+#ifdef MLF_HAVE_TFM_CLI
     mlf::cli::add_tfm_commands(app);
 #endif
 

@@ -2,6 +2,7 @@
 // The stages `mlf run` can execute, in pipeline order. Each stage reads its own table of the
 // resolved case and writes into the run folder through the manifest. A module adds its stage in
 // register_builtin_stages(); the [workflow] pipeline runs them in this order.
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -12,7 +13,14 @@
 namespace mlf {
 
 struct RunOptions {
-    bool resume = false;
+    bool resume = false;                // continue an interrupted stage from its checkpoint
+    std::filesystem::path run_root;     // the run folder
+    bool pipeline = false;              // stages write into run_root/<stage>/ (the [workflow] layout)
+
+    // Where the outputs of `stage` are: run_root/<stage>/ in a pipeline, run_root otherwise.
+    std::filesystem::path stage_output(const std::string& stage) const {
+        return pipeline ? run_root / stage : run_root;
+    }
 };
 
 struct Stage {

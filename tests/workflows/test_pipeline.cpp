@@ -1,0 +1,76 @@
+// The [workflow] pipeline through the mlf executable: stage folders, cache hits on an unchanged
+// rerun, and a rerun of exactly the stage whose inputs changed.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_mlf(const std::string& args) {
+    const std::string cmd = std::string(std::getenv("MLF_EXE")) + " -q " + args + " > /dev/null 2>&1";
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+bool stage_cached(const fs::path& run, const std::string& stage) {
+    const nlohmann::json manifest = read_json(run / "manifest.json");
+    for (const auto& s : manifest["derived"]["stages"])
+        if (s["stage"] == stage) return s["cached"].get<bool>();
+    ADD_FAILURE() << "stage " << stage << " not in the manifest";
+    return false;
+}
+
+TEST(Pipeline, CachesUnchangedStagesAndRerunsChangedOnes) {
+    const fs::path dir = fs::temp_directory_path() / ("mlf_pipeline_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path case_file = dir / "wf.toml";
+    const fs::path run = dir / "run";
+    auto write_case = [&](int n_phi) {
+        std::ofstream(case_file) << "[workflow]\nstages = [\"compare\"]\n[compare]\nlaws = [\"bvk\", \"ergun\"]\n"
+                                 << "plots = false\nre = [1.0]\nn_phi = " << n_phi << "\n";
+    };
+    write_case(16);
+    ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
+    EXPECT_TRUE(fs::exists(run / "compare" / "drag_vs_phi.csv"));
+    EXPECT_EQ(read_json(run / "compare" / "stage.json")["status"], "complete");
+    EXPECT_FALSE(stage_cached(run, "compare"));
+    const auto first_time = fs::last_write_time(run / "compare" / "drag_vs_phi.csv");
+
+    ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
+    EXPECT_TRUE(stage_cached(run, "compare"));
+    EXPECT_EQ(fs::last_write_time(run / "compare" / "drag_vs_phi.csv"), first_time) << "an unchanged rerun recomputed";
+
+    write_case(17);
+    ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
+    EXPECT_FALSE(stage_cached(run, "compare"));
+    std::ifstream in(run / "compare" / "drag_vs_phi.csv");
+    std::string line;
+    int rows = -1;
+    while (std::getline(in, line)) ++rows;
+    EXPECT_EQ(rows, 2 * 17);  // 2 laws x 17 phi at Re = 1: the new n_phi was used
+    fs::remove_all(dir);
+}
+
+TEST(Pipeline, StageListedWithoutItsTableIsBadInput) {
+    const fs::path dir = fs::temp_directory_path() / ("mlf_pipeline_bad_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "wf.toml") << "[workflow]\nstages = [\"compare\", \"lbm\"]\n[compare]\nplots = false\n";
+    EXPECT_EQ(run_mlf("run " + (dir / "wf.toml").string() + " --out " + (dir / "run").string()), 2);
+    EXPECT_FALSE(fs::exists(dir / "run"));
+    fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,134 @@
+#include "workflows/pipeline.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/errors.hpp"
+#include "core/strings.hpp"
+#include "core/timer.hpp"
+#include "workflows/stage_cache.hpp"
+
+namespace mlf {
+
+namespace {
+const std::vector<std::string>& pipeline_order() {
+    static const std::vector<std::string> order{"lbm", "fit", "dpm", "ktgf", "tfm", "compare"};
+    return order;
+}
+}  // namespace
+
+int pipeline_rank(const std::string& stage) {
+    const auto& order = pipeline_order();
+    const auto it = std::find(order.begin(), order.end(), stage);
+    return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
+}
+
+void add_workflow_schema(CaseSchema& schema) {
+    TableSpec& t = schema.table("workflow", "the multi-level pipeline: which stages run, and given inputs");
+    t.key("stages", ValueType::StringList,
+          "stages to run, in pipeline order (default: every stage whose table is in the case)")
+        .choices(pipeline_order());
+    t.key("force", ValueType::StringList, "stages to rerun even when their cached result is current")
+        .default_value(std::vector<std::string>{})
+        .choices(pipeline_order());
+}
+
+namespace {
+
+// The stages this case runs, in pipeline order.
+std::vector<const Stage*> selected_stages(const Case& c) {
+    const CaseTable& wf = c.root.table("workflow");
+    if (wf.has("stages")) {
+        for (const auto& name : wf.strings("stages")) {
+            const bool available = std::any_of(builtin_stages().begin(), builtin_stages().end(),
+                                               [&](const Stage& s) { return s.table == name; });
+            if (!available)
+                throw InputError(fmt::format("{}:{}: [workflow] stages lists '{}', which this build of mlf cannot run",
+                                             c.file.string(), wf.line("stages"), name));
+        }
+    }
+    std::vector<const Stage*> chosen;
+    for (const auto& stage : builtin_stages()) {
+        const bool listed = !wf.has("stages") || [&] {
+            const auto& names = wf.strings("stages");
+            return std::find(names.begin(), names.end(), stage.table) != names.end();
+        }();
+        if (!listed) continue;
+        if (!c.root.has_table(stage.table)) {
+            if (wf.has("stages"))
+                throw InputError(fmt::format("{}: [workflow] stages lists '{}' but the case has no [{}] table",
+                                             c.file.string(), stage.table, stage.table));
+            continue;
+        }
+        chosen.push_back(&stage);
+    }
+    std::stable_sort(chosen.begin(), chosen.end(),
+                     [](const Stage* a, const Stage* b) { return pipeline_rank(a->table) < pipeline_rank(b->table); });
+    if (chosen.empty())
+        throw InputError(fmt::format("{}: the [workflow] selects no stage that the case describes", c.file.string()));
+    return chosen;
+}
+
+// Everything a stage's result depends on: its own table, the hashes of the stages before it
+// (their outputs are its inputs) and the program version.
+std::string stage_hash(const Case& c, const Stage& stage, const std::vector<StageOutcome>& upstream) {
+    nlohmann::json inputs;
+    inputs["table"] = to_json(c.root.table(stage.table));
+    inputs["version"] = program_version();
+    for (const auto& u : upstream) inputs["upstream"][u.stage] = u.hash;
+    return hash_json(inputs);
+}
+
+}  // namespace
+
+std::vector<std::string> pipeline_stage_names(const Case& c) {
+    std::vector<std::string> names;
+    for (const Stage* s : selected_stages(c)) names.push_back(s->table);
+    return names;
+}
+
+std::vector<StageOutcome> run_pipeline(const Case& c, Manifest& manifest, const RunOptions& options) {
+    const StageCache cache(manifest.run_dir());
+    const auto& force = c.root.table("workflow").strings("force");
+    std::vector<StageOutcome> outcomes;
+    for (const Stage* stage : selected_stages(c)) {
+        StageOutcome outcome{stage->table, false, 0.0, stage_hash(c, *stage, outcomes)};
+        const bool forced = std::find(force.begin(), force.end(), stage->table) != force.end();
+        if (!forced && cache.is_fresh(stage->table, outcome.hash)) {
+            outcome.cached = true;
+            spdlog::info("stage {}: cached result is current ({}), not recomputed", stage->table, outcome.hash);
+            manifest.add_file(stage->table + "/stage.json", "cached stage record");
+            outcomes.push_back(outcome);
+            continue;
+        }
+        const bool resuming = options.resume && cache.recorded_hash(stage->table).empty();
+        spdlog::info("stage {}: {}{}", stage->table, stage->description, resuming ? " (resuming)" : "");
+        cache.mark_started(stage->table, outcome.hash);
+        Manifest stage_manifest(cache.stage_dir(stage->table), "stage " + stage->table);
+        stage_manifest.set_case(to_json(c.root.table(stage->table)));
+        Timer timer;
+        stage->run(c, stage_manifest, RunOptions{resuming, manifest.run_dir(), true});
+        outcome.wall_s = timer.seconds();
+        stage_manifest.add_wall_time(stage->table, outcome.wall_s);
+        stage_manifest.save();
+        std::vector<std::string> files;
+        for (const auto& f : stage_manifest.json()["files"]) {
+            files.push_back(f["path"].get<std::string>());
+            manifest.add_file(stage->table + "/" + files.back(), f.value("description", ""));
+        }
+        for (const auto& w : stage_manifest.json()["warnings"]) manifest.add_warning(stage->table + ": " + w.get<std::string>());
+        cache.mark_complete(stage->table, outcome.hash, files, outcome.wall_s);
+        manifest.add_wall_time(stage->table, outcome.wall_s);
+        outcomes.push_back(outcome);
+    }
+    nlohmann::json summary = nlohmann::json::array();
+    for (const auto& o : outcomes)
+        summary.push_back({{"stage", o.stage}, {"cached", o.cached}, {"hash", o.hash}, {"wall_s", o.wall_s}});
+    manifest.set_derived("stages", summary);
+    manifest.save();
+    return outcomes;
+}
+
+}  // namespace mlf

@@ -1,0 +1,37 @@
+#pragma once
+// The multi-level pipeline (issue 6): with a [workflow] table, `mlf run` executes the selected
+// stages in pipeline order (lbm → fit → dpm → ktgf → tfm → compare → report), each in its own
+// folder of the run directory, cached by the content hash of its inputs (StageCache), with each
+// stage's hand-off keys pointed at the outputs of the stages upstream of it.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/case_file.hpp"
+#include "core/manifest.hpp"
+#include "workflows/stages.hpp"
+
+namespace mlf {
+
+class CaseSchema;
+
+void add_workflow_schema(CaseSchema& schema);
+
+// Position of a stage in the pipeline (unknown names sort last, in registration order).
+int pipeline_rank(const std::string& stage);
+
+struct StageOutcome {
+    std::string stage;
+    bool cached = false;
+    double wall_s = 0;
+    std::string hash;
+};
+
+// The stage names the pipeline of `c` runs, in order; throws InputError for an inconsistent
+// [workflow] table (called before anything is written).
+std::vector<std::string> pipeline_stage_names(const Case& c);
+
+// Runs the pipeline described by `c` (which has a [workflow] table) into manifest.run_dir().
+std::vector<StageOutcome> run_pipeline(const Case& c, Manifest& manifest, const RunOptions& options);
+
+}  // namespace mlf
