@@ -229,6 +229,12 @@ std::vector<std::string> Hdf5File::list(const std::string& group) const {
     });
 }
 
+void Hdf5File::remove(const std::string& object) {
+    const std::string name = absolute_name(object);
+    if (name == "/" || !exists(name)) throw std::runtime_error(where(name) + ": nothing to remove");
+    guard_write(where(name), [&] { handle().unlink(name); });
+}
+
 // --- datasets -------------------------------------------------------------------------------
 
 void Hdf5File::write(const std::string& dataset, std::span<const double> values, const Shape& shape,

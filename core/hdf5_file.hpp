@@ -65,6 +65,8 @@ class Hdf5File {
     bool is_dataset(const std::string& object) const;
     // Names of the members of `group`, sorted.
     std::vector<std::string> list(const std::string& group = "/") const;
+    // Unlinks a group (with everything in it) or a dataset; HDF5 does not shrink the file.
+    void remove(const std::string& object);
 
     // Datasets: `values.size()` must equal the product of `shape`; missing parent groups are
     // created; `units` is required (use "1" for dimensionless quantities).

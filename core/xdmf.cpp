@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/atomic_file.hpp"
+#include "core/errors.hpp"
 
 namespace mlf {
 
@@ -72,6 +73,24 @@ void check_axis(const std::vector<double>& nodes, char axis) {
     }
 }
 
+// The step groups of a reopened series, in order; those after `time` are removed (a checkpoint
+// at `time` is where the resumed run continues, so later output would be written again).
+std::vector<std::pair<std::string, double>> kept_steps(Hdf5File& h5, double time) {
+    std::vector<std::pair<std::string, double>> kept;
+    for (std::size_t i = 0; h5.exists("/" + step_name(i)); ++i) {
+        const std::string step = step_name(i);
+        const double t = h5.real_attribute("/" + step, "time");
+        if (t > time) {
+            // Later steps go too, even if their times are out of order.
+            for (std::size_t j = i; h5.exists("/" + step_name(j)); ++j) h5.remove("/" + step_name(j));
+            break;
+        }
+        kept.emplace_back(step, t);
+    }
+    h5.flush();
+    return kept;
+}
+
 }  // namespace
 
 std::string xdmf_hdf_item(const Shape& dims, const std::string& number_type, int precision,
@@ -119,6 +138,36 @@ FieldSeriesWriter::FieldSeriesWriter(const std::filesystem::path& dir, Rectiline
     h5_.flush();
 }
 
+FieldSeriesWriter::FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid,
+                                     const std::string& stem, Hdf5File h5)
+    : grid_(std::move(grid)),
+      h5_path_(dir / (stem + ".h5")),
+      xmf_path_(dir / (stem + ".xmf")),
+      h5_(std::move(h5)),
+      xmf_(stem) {}
+
+FieldSeriesWriter FieldSeriesWriter::resume(const std::filesystem::path& dir, RectilinearGrid grid,
+                                            double time, const std::string& stem) {
+    grid = validated(std::move(grid));
+    FieldSeriesWriter w(dir, std::move(grid), checked_stem(stem),
+                        Hdf5File::open_read_write(dir / (stem + ".h5")));
+    const auto& g = w.grid_;
+    if (w.h5_.read_reals("/grid/x").values != g.x_nodes || w.h5_.read_reals("/grid/y").values != g.y_nodes ||
+        w.h5_.read_reals("/grid/z").values != g.z_nodes)
+        throw InputError(
+            fmt::format("cannot resume '{}': it holds a different grid than this run", w.h5_path_.string()));
+    for (const auto& [step, t] : kept_steps(w.h5_, time)) {
+        Layout layout;
+        for (const auto& name : w.h5_.list("/" + step)) {
+            const Shape shape = w.h5_.shape("/" + step + "/" + name);
+            layout.emplace_back(name, shape.size() == 4 ? static_cast<int>(shape[3]) : 1);
+        }
+        w.xmf_.add_step(w.step_grid_xml(step, t, layout));
+    }
+    w.xmf_.save(w.xmf_path_);
+    return w;
+}
+
 void FieldSeriesWriter::write_step(double time, const CellFields& fields) {
     if (!std::isfinite(time)) throw std::invalid_argument("field series: time must be finite");
     // Check everything before writing anything, so a bad call leaves no half-written step.
@@ -145,12 +194,14 @@ void FieldSeriesWriter::write_step(double time, const CellFields& fields) {
         h5_.write("/" + step + "/" + name, f.values, shape, f.units);
     }
     h5_.flush();
-    xmf_.add_step(step_grid_xml(step, time, fields));
+    Layout layout;
+    for (const auto& [name, f] : fields) layout.emplace_back(name, f.components);
+    xmf_.add_step(step_grid_xml(step, time, layout));
     xmf_.save(xmf_path_);
 }
 
 std::string FieldSeriesWriter::step_grid_xml(const std::string& step, double time,
-                                             const CellFields& fields) const {
+                                             const Layout& fields) const {
     const std::string h5 = h5_path_.filename().string();
     const Shape nodes{grid_.z_nodes.size(), grid_.y_nodes.size(), grid_.x_nodes.size()};
     std::string out = fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", step);
@@ -162,11 +213,11 @@ std::string FieldSeriesWriter::step_grid_xml(const std::string& step, double tim
     out += "          " + xdmf_hdf_item({nodes[1]}, "Float", 8, h5, "/grid/y") + "\n";
     out += "          " + xdmf_hdf_item({nodes[0]}, "Float", 8, h5, "/grid/z") + "\n";
     out += "        </Geometry>\n";
-    for (const auto& [name, f] : fields) {
+    for (const auto& [name, components] : fields) {
         Shape cells{grid_.nz(), grid_.ny(), grid_.nx()};
-        if (f.components > 1) cells.push_back(static_cast<std::size_t>(f.components));
+        if (components > 1) cells.push_back(static_cast<std::size_t>(components));
         out += fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", name,
-                           attribute_type(f.components));
+                           attribute_type(components));
         out += "          " + xdmf_hdf_item(cells, "Float", 8, h5, "/" + step + "/" + name) + "\n";
         out += "        </Attribute>\n";
     }
@@ -183,6 +234,19 @@ ParticleSeriesWriter::ParticleSeriesWriter(const std::filesystem::path& dir, con
       xmf_(stem) {
     h5_.set_attribute("/", "content", "particle sets: x (N x 3), v (N x 3), r, id, species per step");
     h5_.flush();
+}
+
+ParticleSeriesWriter::ParticleSeriesWriter(const std::filesystem::path& dir, const std::string& stem,
+                                           Hdf5File h5)
+    : h5_path_(dir / (stem + ".h5")), xmf_path_(dir / (stem + ".xmf")), h5_(std::move(h5)), xmf_(stem) {}
+
+ParticleSeriesWriter ParticleSeriesWriter::resume(const std::filesystem::path& dir, double time,
+                                                  const std::string& stem) {
+    ParticleSeriesWriter w(dir, checked_stem(stem), Hdf5File::open_read_write(dir / (stem + ".h5")));
+    for (const auto& [step, t] : kept_steps(w.h5_, time))
+        w.xmf_.add_step(w.step_grid_xml(step, t, w.h5_.shape("/" + step + "/r").at(0)));
+    w.xmf_.save(w.xmf_path_);
+    return w;
 }
 
 void ParticleSeriesWriter::write_step(double time, std::span<const double> positions,

@@ -67,6 +67,11 @@ class FieldSeriesWriter {
     // Creates (truncating) DIR/<stem>.h5 and writes the grid; <stem>.xmf appears with the first step.
     FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid,
                       const std::string& stem = "fields");
+    // Continues an earlier run (--resume from a checkpoint at `time`): reopens DIR/<stem>.h5,
+    // drops the steps written after `time` and rebuilds the .xmf from what is left. InputError if
+    // the file is missing or damaged or holds a different grid.
+    static FieldSeriesWriter resume(const std::filesystem::path& dir, RectilinearGrid grid, double time,
+                                    const std::string& stem = "fields");
 
     void write_step(double time, const CellFields& fields);
     std::size_t steps() const { return xmf_.size(); }
@@ -75,7 +80,10 @@ class FieldSeriesWriter {
     const RectilinearGrid& grid() const { return grid_; }
 
   private:
-    std::string step_grid_xml(const std::string& step, double time, const CellFields& fields) const;
+    using Layout = std::vector<std::pair<std::string, int>>;  // field name, components
+    FieldSeriesWriter(const std::filesystem::path& dir, RectilinearGrid grid, const std::string& stem,
+                      Hdf5File h5);
+    std::string step_grid_xml(const std::string& step, double time, const Layout& fields) const;
 
     RectilinearGrid grid_;
     std::filesystem::path h5_path_, xmf_path_;
@@ -87,6 +95,9 @@ class FieldSeriesWriter {
 class ParticleSeriesWriter {
   public:
     explicit ParticleSeriesWriter(const std::filesystem::path& dir, const std::string& stem = "particles");
+    // As FieldSeriesWriter::resume: keeps the steps up to `time` and rebuilds the .xmf.
+    static ParticleSeriesWriter resume(const std::filesystem::path& dir, double time,
+                                       const std::string& stem = "particles");
 
     // positions and velocities are N×3 in row order (x0 y0 z0 x1 ...); N may change between steps.
     void write_step(double time, std::span<const double> positions, std::span<const double> velocities,
@@ -97,6 +108,7 @@ class ParticleSeriesWriter {
     const std::filesystem::path& xmf_path() const { return xmf_path_; }
 
   private:
+    ParticleSeriesWriter(const std::filesystem::path& dir, const std::string& stem, Hdf5File h5);
     std::string step_grid_xml(const std::string& step, double time, std::size_t n) const;
 
     std::filesystem::path h5_path_, xmf_path_;

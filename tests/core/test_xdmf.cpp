@@ -1,11 +1,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include "core/errors.hpp"
 #include "core/strings.hpp"
 #include "core/xdmf.hpp"
 #include "tests/core/scratch_dir.hpp"
@@ -186,6 +188,49 @@ TEST_F(XdmfTest, ParticleSeriesWithChangingCount) {
     const std::vector<std::int32_t> sp(2);  // wrong length
     EXPECT_THROW(writer.write_step(1.0, three, three, one, ids, sp), std::invalid_argument);
     EXPECT_EQ(writer.steps(), 3u);
+}
+
+TEST_F(XdmfTest, ResumeDropsLaterStepsAndContinues) {
+    const auto grid = small_grid();
+    std::vector<double> phi(grid.cell_count()), u(3 * grid.cell_count());
+    {
+        FieldSeriesWriter w(dir(), grid);
+        ParticleSeriesWriter p(dir());
+        for (int s = 0; s < 4; ++s) {
+            std::fill(phi.begin(), phi.end(), 0.1 * s);
+            w.write_step(1.0 * s, {{"phi_s", {phi, 1, "1"}}, {"u", {u, 3, "m/s"}}});
+            const std::size_t n = static_cast<std::size_t>(s + 1);
+            const std::vector<double> x(3 * n), r(n, 1e-3);
+            const std::vector<std::int64_t> id(n);
+            const std::vector<std::int32_t> sp(n);
+            p.write_step(1.0 * s, x, x, r, id, sp);
+        }
+    }
+    // The checkpoint was at t = 1.5: steps 0 and 1 stay, 2 and 3 are written again.
+    auto w = FieldSeriesWriter::resume(dir(), grid, 1.5);
+    auto p = ParticleSeriesWriter::resume(dir(), 1.5);
+    EXPECT_EQ(w.steps(), 2u);
+    EXPECT_EQ(p.steps(), 2u);
+    EXPECT_EQ(check_hdf_references(w.xmf_path()), 2u * 5u);
+    EXPECT_EQ(check_hdf_references(p.xmf_path()), 2u * 5u);
+    const std::string text = read_text(w.xmf_path());
+    EXPECT_NE(text.find(R"(AttributeType="Vector")"), std::string::npos);
+    EXPECT_EQ(text.find("step_000002"), std::string::npos);
+    std::fill(phi.begin(), phi.end(), 9.0);
+    w.write_step(2.0, {{"phi_s", {phi, 1, "1"}}, {"u", {u, 3, "m/s"}}});
+    EXPECT_EQ(w.steps(), 3u);
+    EXPECT_EQ(check_hdf_references(w.xmf_path()), 3u * 5u);
+    {
+        const auto h5 = Hdf5File::open_read(w.h5_path());
+        EXPECT_EQ(h5.read_reals("/step_000002/phi_s").values, phi);
+        EXPECT_EQ(h5.real_attribute("/step_000001", "time"), 1.0);
+        EXPECT_FALSE(h5.exists("/step_000003"));
+        EXPECT_FALSE(Hdf5File::open_read(p.h5_path()).exists("/step_000002"));
+    }
+    RectilinearGrid other = grid;
+    other.x_nodes.back() = 2.0;
+    EXPECT_THROW(FieldSeriesWriter::resume(dir(), other, 1.5), InputError);
+    EXPECT_THROW(ParticleSeriesWriter::resume(dir() / "nowhere", 1.5), InputError);
 }
 
 // A small deterministic sample for tests/core/paraview_open_check.py, which runs this test with
