@@ -1,0 +1,250 @@
+#include "lbm/drag_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/errors.hpp"
+#include "core/timer.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/lattice_solver.hpp"
+
+namespace mlf::lbm {
+
+namespace {
+constexpr double kStokesVelocity = 1e-4;  // lattice U_s in Stokes mode: Re ~ 1e-2, Mach ~ 1e-3
+constexpr double kDefaultTau = 1.0;
+constexpr double kTauMin = 0.5 + 1e-4;
+const double kCs = std::sqrt(kCs2);
+
+// A rough F_d(phi, Re) only to pick the initial force: the van der Hoef 2005 Stokes form with a
+// mild Re term. The measurement does not depend on it.
+double drag_guess(double phi, double re) {
+    const double e = 1.0 - phi;
+    return (10.0 * phi / (e * e) + e * e * (1.0 + 1.5 * std::sqrt(phi))) * (1.0 + 0.1 * std::pow(re, 0.75));
+}
+
+double mach_estimate(double u_s, double phi) { return 3.0 * u_s / ((1.0 - phi) * kCs); }
+}  // namespace
+
+void check_drag_point(const DragPointSpec& s) {
+    const double phi_max = s.kind == ArrayKind::SimpleCubic        ? M_PI / 6
+                           : s.kind == ArrayKind::BodyCentredCubic ? M_PI * std::sqrt(3.0) / 8
+                           : s.kind == ArrayKind::FaceCentredCubic ? M_PI / (3 * std::sqrt(2.0))
+                                                                   : 0.62;
+    if (!(s.phi > 0 && s.phi < phi_max))
+        throw InputError(fmt::format("phi = {} is outside (0, {:.4f}) for a {} array", s.phi, phi_max, array_kind_name(s.kind)));
+    if (!(s.re >= 0) || !std::isfinite(s.re)) throw InputError(fmt::format("Re = {} must be >= 0", s.re));
+    if (!(s.d >= 4 && s.d <= 512)) throw InputError(fmt::format("d = {} cells per diameter must lie in [4, 512]", s.d));
+    if (s.unit_cells < 1 || s.unit_cells > 16) throw InputError(fmt::format("unit cells = {} must lie in [1, 16]", s.unit_cells));
+    if (s.spheres < 1 || s.spheres > 4096) throw InputError(fmt::format("spheres = {} must lie in [1, 4096]", s.spheres));
+    if (s.realisations < 1) throw InputError(fmt::format("realisations = {} must be at least 1", s.realisations));
+    if (s.tau != 0 && !(s.tau > 0.5)) throw InputError(fmt::format("tau = {} must exceed 1/2", s.tau));
+    if (!(s.mach_max > 0 && s.mach_max < 1)) throw InputError(fmt::format("mach_max = {} must lie in (0, 1)", s.mach_max));
+    if (!(s.tolerance > 0)) throw InputError(fmt::format("tolerance = {} must be positive", s.tolerance));
+    if (s.check_interval < 4) throw InputError(fmt::format("check interval = {} must be at least 4", s.check_interval));
+    collision_registry().info(s.collision);
+    boundary_registry().info(s.boundary);
+}
+
+LatticeSizing size_drag_point(const DragPointSpec& s) {
+    check_drag_point(s);
+    LatticeSizing z;
+    z.spheres = s.kind == ArrayKind::Random ? s.spheres : spheres_per_unit_cell(s.kind) * int(std::pow(s.unit_cells, 3));
+    const double vp = M_PI * s.d * s.d * s.d / 6.0;
+    z.box = std::max(3, int(std::lround(std::cbrt(z.spheres * vp / s.phi))));
+    // Keep phi exact on the whole-cell box: the diameter moves by at most half a cell ratio.
+    z.diameter = std::cbrt(6.0 * s.phi * std::pow(z.box, 3) / (M_PI * z.spheres));
+    const double re = s.re;
+    if (re == 0) {
+        z.tau = s.tau > 0 ? s.tau : kDefaultTau;
+        z.nu = (z.tau - 0.5) / 3.0;
+        z.u_target = kStokesVelocity;
+    } else {
+        z.tau = s.tau > 0 ? s.tau : kDefaultTau;
+        z.nu = (z.tau - 0.5) / 3.0;
+        z.u_target = re * z.nu / z.diameter;
+        const double u_max = s.mach_max * (1.0 - s.phi) * kCs / 3.0;
+        if (z.u_target > u_max) {
+            if (s.tau > 0)
+                throw InputError(fmt::format("Re = {} at d = {} and tau = {} needs U_s = {:.4g}, peak Mach {:.3f} > {}: "
+                                             "raise d or lower tau (or leave tau to the sizing)",
+                                             re, s.d, s.tau, z.u_target, mach_estimate(z.u_target, s.phi), s.mach_max));
+            z.u_target = u_max;
+            z.nu = u_max * z.diameter / re;
+            z.tau = 0.5 + 3.0 * z.nu;
+            if (z.tau < kTauMin)
+                throw InputError(fmt::format("Re = {} at d = {} needs tau = {:.6f}, too close to 1/2: raise d", re, s.d, z.tau));
+        }
+    }
+    z.mach_estimate = mach_estimate(z.u_target, s.phi);
+    const double mu = z.nu;  // rho = 1
+    const double f_d = 3.0 * M_PI * mu * z.diameter * z.u_target * drag_guess(s.phi, re);
+    z.force = z.spheres * f_d / ((1.0 - s.phi) * std::pow(z.box, 3));
+    z.dx_m = s.particle_diameter / z.diameter;
+    z.dt_s = z.nu * z.dx_m * z.dx_m / (s.mu_gas / s.rho_gas);
+    return z;
+}
+
+nlohmann::json LatticeSizing::to_json() const {
+    return {{"box", box}, {"spheres", spheres}, {"diameter_cells", diameter}, {"tau", tau}, {"nu_lattice", nu},
+            {"u_target_lattice", u_target}, {"force_lattice", force}, {"mach_estimate", mach_estimate},
+            {"dx_m", dx_m}, {"dt_s", dt_s}};
+}
+
+SphereArray make_array(const DragPointSpec& s, const LatticeSizing& z, int realisation) {
+    SphereArray a;
+    if (s.kind == ArrayKind::Random) {
+        a = make_random_array(z.spheres, z.box, z.diameter, s.seed + std::uint64_t(realisation));
+    } else {
+        // Off-centre origin so no lattice plane is a symmetry plane of the sphere surface.
+        const Vec3d origin{0.5 * z.box / s.unit_cells + 0.13, 0.5 * z.box / s.unit_cells + 0.07,
+                           0.5 * z.box / s.unit_cells + 0.03};
+        a = make_lattice_array(s.kind, s.unit_cells, z.box, z.diameter, origin);
+    }
+    const double gap = minimum_gap(a);
+    if (gap < 0) throw SolverError(fmt::format("sphere array overlaps (smallest gap {:.3g} cells)", gap));
+    return a;
+}
+
+namespace {
+StepMeasure average(const StepMeasure& a, const StepMeasure& b) {
+    StepMeasure m = a;
+    for (int k = 0; k < 3; ++k) m.u_sum[k] = 0.5 * (a.u_sum[k] + b.u_sum[k]);
+    m.rho_sum = 0.5 * (a.rho_sum + b.rho_sum);
+    m.rho_min = std::min(a.rho_min, b.rho_min);
+    m.rho_max = std::max(a.rho_max, b.rho_max);
+    m.u2_max = std::max(a.u2_max, b.u2_max);
+    for (std::size_t s = 0; s < m.force.size(); ++s)
+        for (int k = 0; k < 3; ++k) m.force[s][k] = 0.5 * (a.force[s][k] + b.force[s][k]);
+    return m;
+}
+
+[[noreturn]] void diverged(const std::string& what, long step, const DragPointSpec& s) {
+    throw SolverError(fmt::format("LBM diverged at step {}: {} (collision {}, tau and d as logged); "
+                                  "raise d or tau, lower Re or the Mach limit, or use trt instead of bgk",
+                                  step, what, s.collision));
+}
+}  // namespace
+
+RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z, const SphereArray& array) {
+    Timer timer;
+    RealisationResult r;
+    const VoxelGeometry geo(array);
+    r.voxel_phi = geo.voxel_solid_fraction();
+    r.links = int(geo.links().size());
+    CollisionParams cp{z.tau, s.lambda};
+    LatticeSolver solver(geo, make_collision(s.collision, cp), boundary_registry().create(s.boundary));
+    double g = z.force;
+    solver.set_body_force({g, 0, 0});
+    const double cells = double(geo.cells());
+    const bool target_re = s.re > 0;
+    double F_prev = 0, u_prev = 0;
+    while (solver.steps() < s.max_steps) {
+        solver.advance(s.check_interval - 2);
+        // Two consecutive steps (one even, one odd): the AA-pattern steady state may carry a
+        // period-two staggered mode, which the pair average removes from U_s and the force.
+        const StepMeasure m = average(solver.advance_measured(), solver.advance_measured());
+        const long step = solver.steps();
+        if (!m.finite()) diverged("non-finite density or velocity", step, s);
+        const double mach = std::sqrt(m.u2_max) / kCs;
+        r.mach_peak = std::max(r.mach_peak, mach);
+        if (mach > s.mach_fail) diverged(fmt::format("peak Mach number {:.3f} above {}", mach, s.mach_fail), step, s);
+        if (m.rho_min < 0.9 || m.rho_max > 1.1)
+            diverged(fmt::format("density range [{:.4f}, {:.4f}] outside [0.9, 1.1]", m.rho_min, m.rho_max), step, s);
+        const double rho_mean = m.rho_sum / double(geo.fluid_cells());
+        r.u_s = m.u_sum[0] / cells;
+        r.f_d = m.total_force()[0] / geo.spheres();
+        r.F_d = r.f_d / (3.0 * M_PI * rho_mean * z.nu * z.diameter * r.u_s);
+        r.re = z.diameter * r.u_s / z.nu;
+        r.force = g;
+        r.balance_error = std::abs(m.total_force()[0] - g * geo.fluid_cells()) / (g * geo.fluid_cells());
+        r.rho_min = m.rho_min;
+        r.rho_max = m.rho_max;
+        const double change = std::abs(r.F_d - F_prev) / std::abs(r.F_d);
+        const double u_change = std::abs(r.u_s - u_prev) / std::abs(r.u_s);
+        F_prev = r.F_d;
+        u_prev = r.u_s;
+        if (target_re) {
+            const double miss = s.re / r.re - 1.0;
+            // Adjust only once the flow has settled to the present force, so the controller does
+            // not chase the viscous transient; g ~ U^(1..2), so a square-root step cannot overshoot.
+            if (std::abs(miss) > 1e-3) {
+                if (u_change < 1e-3) {
+                    g *= std::clamp(std::sqrt(s.re / r.re), 0.5, 2.0);
+                    solver.set_body_force({g, 0, 0});
+                }
+                continue;
+            }
+        }
+        if (change < s.tolerance) {
+            r.converged = true;
+            break;
+        }
+    }
+    r.steps = solver.steps();
+    r.wall_s = timer.seconds();
+    return r;
+}
+
+DragResult run_drag_point(const DragPointSpec& spec) {
+    Timer timer;
+    DragResult out;
+    out.spec = spec;
+    if (spec.kind != ArrayKind::Random && spec.realisations > 1) {
+        spdlog::warn("lbm: {} realisations requested for a {} array; an ordered array has one", spec.realisations,
+                     array_kind_name(spec.kind));
+        out.spec.realisations = 1;
+    }
+    out.sizing = size_drag_point(out.spec);
+    const auto& z = out.sizing;
+    spdlog::info("lbm: {} phi={} Re={} d={:.3f} box={}^3 spheres={} tau={:.5f} U_s={:.3g} Ma~{:.3f} {}+{}",
+                 array_kind_name(spec.kind), spec.phi, spec.re, z.diameter, z.box, z.spheres, z.tau, z.u_target,
+                 z.mach_estimate, spec.collision, spec.boundary);
+    out.converged = true;
+    double sum = 0, sum2 = 0, re_sum = 0;
+    for (int k = 0; k < out.spec.realisations; ++k) {
+        const SphereArray array = make_array(out.spec, z, k);
+        RealisationResult r = run_realisation(out.spec, z, array);
+        spdlog::info("lbm: realisation {}: F_d={:.6g} Re={:.4g} steps={} converged={} balance={:.2e} {:.1f}s", k, r.F_d,
+                     r.re, r.steps, r.converged, r.balance_error, r.wall_s);
+        if (!r.converged && !spec.allow_unconverged)
+            throw SolverError(fmt::format("LBM drag did not reach steady state in {} steps (relative change of F_d "
+                                          "above {} per {} steps): raise max_steps or tau, or allow unconverged results",
+                                          spec.max_steps, spec.tolerance, spec.check_interval));
+        out.converged = out.converged && r.converged;
+        out.steps += r.steps;
+        sum += r.F_d;
+        sum2 += r.F_d * r.F_d;
+        re_sum += r.re;
+        out.realisations.push_back(r);
+    }
+    const double K = out.spec.realisations;
+    out.F_d = sum / K;
+    out.F_d_stderr = K > 1 ? std::sqrt(std::max(0.0, (sum2 - K * out.F_d * out.F_d) / (K - 1)) / K) : 0.0;
+    out.F_t = out.F_d / (1.0 - spec.phi);
+    out.re = re_sum / K;
+    out.wall_s = timer.seconds();
+    return out;
+}
+
+nlohmann::json DragResult::to_json() const {
+    nlohmann::json reals = nlohmann::json::array();
+    for (const auto& r : realisations)
+        reals.push_back({{"F_d", r.F_d}, {"re", r.re}, {"u_s_lattice", r.u_s}, {"f_d_lattice", r.f_d},
+                         {"force_lattice", r.force}, {"momentum_balance_error", r.balance_error},
+                         {"mach_peak", r.mach_peak}, {"rho_min", r.rho_min}, {"rho_max", r.rho_max},
+                         {"voxel_phi", r.voxel_phi}, {"boundary_links", r.links}, {"steps", r.steps},
+                         {"converged", r.converged}, {"wall_s", r.wall_s}});
+    const double u_si = realisations.empty() ? 0.0 : realisations[0].u_s * sizing.dx_m / sizing.dt_s;
+    return {{"array", array_kind_name(spec.kind)}, {"phi", spec.phi}, {"re", re}, {"re_target", spec.re},
+            {"F_d", F_d}, {"F_t", F_t}, {"F_d_stderr", F_d_stderr}, {"realisations", int(realisations.size())},
+            {"d", spec.d}, {"d_lattice", sizing.diameter}, {"box", sizing.box}, {"spheres", sizing.spheres},
+            {"tau", sizing.tau}, {"lambda", spec.lambda}, {"collision", spec.collision}, {"boundary", spec.boundary},
+            {"steps", steps}, {"converged", converged}, {"wall_s", wall_s}, {"seed", spec.seed},
+            {"sizing", sizing.to_json()}, {"u_s_m_per_s", u_si}, {"per_realisation", reals}};
+}
+
+}  // namespace mlf::lbm

@@ -1,0 +1,63 @@
+// Sizing from physical input: box, exact phi, tau, Mach limit, errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "lbm/drag_point.hpp"
+
+using namespace mlf::lbm;
+
+TEST(Sizing, SimpleCubicBoxAndPhi) {
+    DragPointSpec s;
+    s.phi = 0.125;
+    s.d = 16;
+    const LatticeSizing z = size_drag_point(s);
+    // L = d / chi with chi = (6 phi/pi)^(1/3) = 0.6204: 25.8 -> 26 cells.
+    EXPECT_EQ(z.box, 26);
+    EXPECT_NEAR(M_PI * std::pow(z.diameter, 3) / 6 / std::pow(z.box, 3), 0.125, 1e-12);
+    EXPECT_NEAR(z.diameter, 16, 0.5);
+    EXPECT_DOUBLE_EQ(z.tau, 1.0);
+}
+
+TEST(Sizing, TargetReKeepsMachBelowLimit) {
+    DragPointSpec s;
+    s.phi = 0.3;
+    s.d = 16;
+    s.re = 100;
+    const LatticeSizing z = size_drag_point(s);
+    EXPECT_LE(z.mach_estimate, s.mach_max * (1 + 1e-12));
+    EXPECT_NEAR(z.u_target * z.diameter / z.nu, 100, 1e-9);
+    EXPECT_GT(z.tau, 0.5);
+    EXPECT_LT(z.tau, 1.0);
+    // Low Re keeps the default tau.
+    s.re = 1;
+    EXPECT_DOUBLE_EQ(size_drag_point(s).tau, 1.0);
+}
+
+TEST(Sizing, BadInputNamesTheValue) {
+    DragPointSpec s;
+    s.phi = 0.6;  // above SC touching
+    EXPECT_THROW(size_drag_point(s), mlf::InputError);
+    s.phi = 0.2;
+    s.d = 2;
+    EXPECT_THROW(size_drag_point(s), mlf::InputError);
+    s.d = 16;
+    s.collision = "bgkk";
+    EXPECT_THROW(size_drag_point(s), mlf::InputError);
+    s.collision = "bgk";
+    s.tau = 0.51;
+    s.re = 1000;  // fixed tau, U_s above the Mach limit
+    EXPECT_THROW(size_drag_point(s), mlf::InputError);
+}
+
+TEST(Sizing, RandomBox) {
+    DragPointSpec s;
+    s.kind = ArrayKind::Random;
+    s.phi = 0.3;
+    s.spheres = 20;
+    s.d = 10;
+    const LatticeSizing z = size_drag_point(s);
+    EXPECT_EQ(z.spheres, 20);
+    EXPECT_NEAR(z.spheres * M_PI * std::pow(z.diameter, 3) / 6 / std::pow(z.box, 3), 0.3, 1e-12);
+}

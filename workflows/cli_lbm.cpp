@@ -1,0 +1,87 @@
+// mlf lbm drag | mlf lbm list | mlf bench lbm
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+#include "core/progress.hpp"
+#include "lbm/boundary.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/drag_point.hpp"
+#include "workflows/cli.hpp"
+
+namespace mlf::cli {
+
+namespace {
+
+struct DragOptions {
+    std::string array = "sc", collision = "trt", boundary = "cli";
+    lbm::DragPointSpec spec;
+    bool json = false;
+};
+
+void lbm_drag(DragOptions o) {
+    o.spec.kind = lbm::array_kind_from_name(o.array);
+    o.spec.collision = o.collision;
+    o.spec.boundary = o.boundary;
+    const lbm::DragResult r = lbm::run_drag_point(o.spec);
+    if (o.json) {
+        std::cout << r.to_json().dump() << "\n";
+        return;
+    }
+    std::cout << fmt::format("{} array, phi = {}, Re = {:.4g}, d = {:.3f} cells, box {}^3, tau = {:.4f}\n", o.array,
+                             o.spec.phi, r.re, r.sizing.diameter, r.sizing.box, r.sizing.tau)
+              << fmt::format("F_d = {:.6g} +- {:.2g}   F_t = {:.6g}   ({} realisation(s), {} steps, {}converged, {:.1f} s)\n",
+                             r.F_d, r.F_d_stderr, r.F_t, r.realisations.size(), r.steps, r.converged ? "" : "NOT ",
+                             r.wall_s);
+}
+
+void lbm_list() {
+    std::cout << "collision operators (--collision):\n";
+    for (const auto& i : lbm::collision_registry().infos())
+        std::cout << fmt::format("  {:<12} {}\n  {:<12} {} | {}\n", i.name, i.description, "", i.validity, i.reference);
+    std::cout << "sphere boundaries (--boundary):\n";
+    for (const auto& i : lbm::boundary_registry().infos())
+        std::cout << fmt::format("  {:<12} {}\n  {:<12} {} | {}\n", i.name, i.description, "", i.validity, i.reference);
+}
+
+void add_drag_command(CLI::App& lbm) {
+    auto o = std::make_shared<DragOptions>();
+    auto* c = lbm.add_subcommand("drag", "Drag on a fixed sphere array by lattice Boltzmann (one point)");
+    auto& s = o->spec;
+    c->add_option("--array", o->array, "sc | bcc | fcc | random")->check(CLI::IsMember({"sc", "bcc", "fcc", "random"}));
+    c->add_option("--phi", s.phi, "solid fraction")->required();
+    c->add_option("--re", s.re, "Reynolds number rho d U_s/mu (0: Stokes flow)")->required();
+    c->add_option("--d", s.d, "cells per sphere diameter")->required();
+    c->add_option("--unit-cells", s.unit_cells, "unit cells per side (sc, bcc, fcc)");
+    c->add_option("--spheres", s.spheres, "number of spheres (random)");
+    c->add_option("--realisations", s.realisations, "independent random configurations");
+    c->add_option("--seed", s.seed, "random seed");
+    c->add_option("--collision", o->collision, "trt | bgk | mrt");
+    c->add_option("--lambda", s.lambda, "TRT magic parameter");
+    c->add_option("--boundary", o->boundary, "bounce_back | bouzidi | cli");
+    c->add_option("--tau", s.tau, "relaxation time (default: chosen by the sizing)");
+    c->add_option("--mach-max", s.mach_max, "design limit on the estimated peak Mach number");
+    c->add_option("--tolerance", s.tolerance, "steady state: relative change of F_d per check");
+    c->add_option("--check-interval", s.check_interval, "steps between steady-state checks");
+    c->add_option("--max-steps", s.max_steps, "step limit");
+    c->add_flag("--allow-unconverged", s.allow_unconverged, "report a result that did not reach steady state");
+    c->add_flag("--json", o->json, "print one JSON object");
+    c->callback([o] {
+        if (o->json) Progress::set_enabled(false);
+        lbm_drag(*o);
+    });
+}
+
+}  // namespace
+
+void add_lbm_commands(CLI::App& app) {
+    auto* lbm = app.add_subcommand("lbm", "Lattice Boltzmann drag on fixed sphere arrays");
+    lbm->require_subcommand(1);
+    add_drag_command(*lbm);
+    lbm->add_subcommand("list", "Collision operators and boundary schemes")->callback(lbm_list);
+}
+
+}  // namespace mlf::cli
