@@ -63,7 +63,7 @@ std::vector<double> CsvTable::numbers(const std::string& name, const std::string
 
 void CsvTable::add_row(const std::vector<double>& values) {
     std::vector<std::string> row;
-    for (double v : values) row.push_back(fmt::format("{:.10g}", v));
+    for (double v : values) row.push_back(fmt::format("{}", v));  // shortest text that reads back exactly
     rows.push_back(std::move(row));
 }
 

@@ -1,6 +1,7 @@
 #include "workflows/pipeline.hpp"
 
 #include <algorithm>
+#include <fstream>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -8,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/strings.hpp"
 #include "core/timer.hpp"
+#include "workflows/report.hpp"
 #include "workflows/stage_cache.hpp"
 
 namespace mlf {
@@ -30,6 +32,7 @@ void add_workflow_schema(CaseSchema& schema) {
     t.key("stages", ValueType::StringList,
           "stages to run, in pipeline order (default: every stage whose table is in the case)")
         .choices(pipeline_order());
+    t.key("report", ValueType::Boolean, "write report.html with every stage's charts and tables").default_value(true);
     t.key("force", ValueType::StringList, "stages to rerun even when their cached result is current")
         .default_value(std::vector<std::string>{})
         .choices(pipeline_order());
@@ -81,6 +84,47 @@ std::string stage_hash(const Case& c, const Stage& stage, const std::vector<Stag
     return hash_json(inputs);
 }
 
+bool is_small_table(const std::filesystem::path& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    int lines = 0;
+    while (std::getline(in, line) && lines <= 41) ++lines;
+    return lines <= 41;
+}
+
+// One section per stage: what it did (cached or run, wall time), its charts and small tables.
+void write_pipeline_report(const Case& c, const std::vector<StageOutcome>& outcomes, Manifest& manifest) {
+    Report report(fmt::format("mlf run of {}", c.file.string()));
+    std::string overview;
+    for (const auto& o : outcomes)
+        overview += fmt::format("{}: {} ({:.2f} s, inputs hash {})\n", o.stage,
+                                o.cached ? "cached result reused" : "computed", o.wall_s, o.hash);
+    for (const auto& w : manifest.json()["warnings"]) overview += "warning: " + w.get<std::string>() + "\n";
+    report.add({"Stages", overview, {}, {}});
+    for (const auto& o : outcomes) {
+        const auto dir = manifest.run_dir() / o.stage;
+        ReportSection section{"Stage " + o.stage, {}, {}, {}};
+        for (const auto& stage : builtin_stages())
+            if (stage.table == o.stage) section.text = stage.description;
+        std::vector<std::filesystem::path> files;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+            if (e.is_regular_file()) files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) {
+            if (f.filename().string().front() == '.') continue;
+            if (f.extension() == ".png") section.images.push_back(f);
+            else if (f.extension() == ".csv" && is_small_table(f)) section.csv_tables.push_back(f);
+        }
+        report.add(std::move(section));
+    }
+    report.write(manifest.path("report.html"), manifest.run_dir());
+    manifest.add_file("report.html", "self-contained report of the run");
+    nlohmann::json shown = nlohmann::json::array();
+    for (const auto& f : report.files_shown())
+        shown.push_back(std::filesystem::relative(f, manifest.run_dir()).string());
+    manifest.set_derived("report_shows", shown);
+}
+
 }  // namespace
 
 std::vector<std::string> pipeline_stage_names(const Case& c) {
@@ -127,6 +171,7 @@ std::vector<StageOutcome> run_pipeline(const Case& c, Manifest& manifest, const 
     for (const auto& o : outcomes)
         summary.push_back({{"stage", o.stage}, {"cached", o.cached}, {"hash", o.hash}, {"wall_s", o.wall_s}});
     manifest.set_derived("stages", summary);
+    if (c.root.table("workflow").boolean("report")) write_pipeline_report(c, outcomes, manifest);
     manifest.save();
     return outcomes;
 }

@@ -47,6 +47,11 @@ TEST(Pipeline, CachesUnchangedStagesAndRerunsChangedOnes) {
     EXPECT_TRUE(fs::exists(run / "compare" / "drag_vs_phi.csv"));
     EXPECT_EQ(read_json(run / "compare" / "stage.json")["status"], "complete");
     EXPECT_FALSE(stage_cached(run, "compare"));
+    // The report exists and every file it shows is a file of the run.
+    ASSERT_TRUE(fs::exists(run / "report.html"));
+    const auto shown = read_json(run / "manifest.json")["derived"]["report_shows"];
+    EXPECT_FALSE(shown.empty());
+    for (const auto& f : shown) EXPECT_TRUE(fs::exists(run / f.get<std::string>())) << f;
     const auto first_time = fs::last_write_time(run / "compare" / "drag_vs_phi.csv");
 
     ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
