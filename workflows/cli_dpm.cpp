@@ -1,0 +1,64 @@
+// mlf dpm contact: the soft-sphere contact coefficients for given particles and stiffness
+// (damping from restitution, collision time, the time step at a fraction of it, overlap at a speed).
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "dpm/contact_model.hpp"
+#include "workflows/cli.hpp"
+
+namespace mlf::cli {
+
+namespace {
+struct ContactOptions {
+    double d = 2.5e-3, rho = 2526.0, k_n = 1e4, e_n = 0.97, dt_fraction = 0.05, speed = 1.0;
+    std::string end = "overlap";
+    bool wall = false, json = false;
+};
+
+void dpm_contact(const ContactOptions& o) {
+    const dpm::ContactEnd end = dpm::contact_end_from_string(o.end);
+    dpm::Species s{"particle", o.d, o.rho, 0};
+    const double m_eff = o.wall ? s.mass() : 0.5 * s.mass();
+    const double eta = dpm::damping_from_restitution(o.k_n, m_eff, o.e_n, end);
+    const double t_c = dpm::collision_time(o.k_n, m_eff, eta, end);
+    const double overlap = o.speed * std::sqrt(m_eff / o.k_n) / o.d;
+    nlohmann::json out{{"pair", o.wall ? "particle-wall" : "particle-particle"},
+                       {"contact_end", o.end},
+                       {"m_eff", m_eff},
+                       {"eta_n", eta},
+                       {"t_c", t_c},
+                       {"dt", o.dt_fraction * t_c},
+                       {"overlap_fraction_at_speed", overlap}};
+    if (o.json) {
+        std::cout << out.dump() << "\n";
+        return;
+    }
+    std::cout << fmt::format("{} contact, d = {} m, rho = {} kg/m^3, k_n = {} N/m, e_n = {} ({} end)\n"
+                             "  m_eff = {:.4g} kg, eta_n = {:.4g} kg/s, t_c = {:.4g} s, dt = {:.4g} s (t_c x {})\n"
+                             "  undamped overlap at {} m/s: {:.3g} % of d\n",
+                             out["pair"].get<std::string>(), o.d, o.rho, o.k_n, o.e_n, o.end, m_eff, eta, t_c,
+                             o.dt_fraction * t_c, o.dt_fraction, o.speed, 100 * overlap);
+}
+}  // namespace
+
+void add_dpm_commands(CLI::App& app) {
+    auto* dpm = app.add_subcommand("dpm", "Discrete particle model (CFD-DEM) tools");
+    dpm->require_subcommand(1);
+    auto o = std::make_shared<ContactOptions>();
+    auto* contact = dpm->add_subcommand("contact", "Soft-sphere contact coefficients: damping, collision time, dt");
+    contact->add_option("--d", o->d, "Particle diameter [m]");
+    contact->add_option("--rho", o->rho, "Particle density [kg/m^3]");
+    contact->add_option("--kn", o->k_n, "Normal stiffness [N/m]");
+    contact->add_option("--en", o->e_n, "Normal restitution");
+    contact->add_option("--end", o->end, "Contact end: overlap | force");
+    contact->add_option("--dt-fraction", o->dt_fraction, "Time step as a fraction of t_c");
+    contact->add_option("--speed", o->speed, "Impact speed for the overlap estimate [m/s]");
+    contact->add_flag("--wall", o->wall, "Particle-wall instead of particle-particle");
+    contact->add_flag("--json", o->json, "Print one JSON object");
+    contact->callback([o] { dpm_contact(*o); });
+}
+
+}  // namespace mlf::cli
