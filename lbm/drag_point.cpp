@@ -15,7 +15,7 @@ namespace mlf::lbm {
 
 namespace {
 constexpr double kStokesVelocity = 1e-4;  // lattice U_s in Stokes mode: Re ~ 1e-2, Mach ~ 1e-3
-constexpr double kDefaultTau = 1.0;
+constexpr double kDefaultTau = 1.5;  // as waLBerla's sphere tests; TRT + CLI drag does not depend on it
 constexpr double kTauMin = 0.5 + 1e-4;
 const double kCs = std::sqrt(kCs2);
 
@@ -99,9 +99,9 @@ SphereArray make_array(const DragPointSpec& s, const LatticeSizing& z, int reali
     if (s.kind == ArrayKind::Random) {
         a = make_random_array(z.spheres, z.box, z.diameter, s.seed + std::uint64_t(realisation));
     } else {
-        // Off-centre origin so no lattice plane is a symmetry plane of the sphere surface.
-        const Vec3d origin{0.5 * z.box / s.unit_cells + 0.13, 0.5 * z.box / s.unit_cells + 0.07,
-                           0.5 * z.box / s.unit_cells + 0.03};
+        // Off a cell centre by origin_shift, so no lattice plane is a symmetry plane of the surface.
+        const double c = 0.5 * std::floor(double(z.box) / s.unit_cells);
+        const Vec3d origin{c + s.origin_shift[0], c + s.origin_shift[1], c + s.origin_shift[2]};
         a = make_lattice_array(s.kind, s.unit_cells, z.box, z.diameter, origin);
     }
     const double gap = minimum_gap(a);
@@ -155,6 +155,7 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
         if (m.rho_min < 0.9 || m.rho_max > 1.1)
             diverged(fmt::format("density range [{:.4f}, {:.4f}] outside [0.9, 1.1]", m.rho_min, m.rho_max), step, s);
         const double rho_mean = m.rho_sum / double(geo.fluid_cells());
+        if (std::abs(rho_mean - 1.0) > 1e-9) solver.add_mass(1.0 - rho_mean);
         r.u_s = m.u_sum[0] / cells;
         r.f_d = m.total_force()[0] / geo.spheres();
         r.F_d = r.f_d / (3.0 * M_PI * rho_mean * z.nu * z.diameter * r.u_s);
@@ -167,6 +168,7 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
         const double u_change = std::abs(r.u_s - u_prev) / std::abs(r.u_s);
         F_prev = r.F_d;
         u_prev = r.u_s;
+        spdlog::debug("lbm: step {} F_d={:.7g} Re={:.5g} g={:.4g} change={:.2e}", step, r.F_d, r.re, g, change);
         if (target_re) {
             const double miss = s.re / r.re - 1.0;
             // Adjust only once the flow has settled to the present force, so the controller does
@@ -179,7 +181,8 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
                 continue;
             }
         }
-        if (change < s.tolerance) {
+        // Steady means the drag has stopped changing and the sphere force balances the body force.
+        if (change < s.tolerance && r.balance_error < 1e-3) {
             r.converged = true;
             break;
         }

@@ -21,6 +21,7 @@ struct DragPointSpec {
     double re = 0.0;          // 0: Stokes mode (a small force); > 0: a controller holds this Re
     double d = 16.0;          // cells per sphere diameter (the fidelity knob)
     int unit_cells = 1;       // per side, lattice arrays
+    Vec3d origin_shift{0.13, 0.07, 0.03};  // lattice arrays: sphere offset from a cell centre (cells)
     int spheres = 32;         // random arrays
     int realisations = 1;     // random arrays: independent configurations
     std::uint64_t seed = 1;

@@ -165,6 +165,16 @@ void LatticeSolver::step(StepMeasure* m) {
     ++steps_;
 }
 
+void LatticeSolver::add_mass(double delta) {
+    const std::int64_t N = geometry_.cells();
+    const std::uint8_t* solid = geometry_.solid().data();
+    // w_i = w_opposite(i), so the update is the same in the natural and the swapped layout.
+#pragma omp parallel for schedule(static)
+    for (std::int64_t c = 0; c < N; ++c)
+        if (!solid[c])
+            for (int i = 0; i < kQ; ++i) f_[i * N + c] += kW[i] * delta;
+}
+
 void LatticeSolver::advance(long steps) {
     for (long s = 0; s < steps; ++s) step(nullptr);
 }

@@ -39,6 +39,9 @@ public:
     void advance(long steps);
     // Advance one step and measure velocity, density and the force on every sphere.
     StepMeasure advance_measured();
+    // Adds mass delta (per cell) at rest to every fluid cell: f_i += w_i delta in every slot. The
+    // interpolated boundaries do not conserve mass exactly; the drag loop puts the loss back.
+    void add_mass(double delta);
     long steps() const { return steps_; }
     const VoxelGeometry& geometry() const { return geometry_; }
     const CollisionModel& collision() const { return collision_; }

@@ -17,7 +17,7 @@ TEST(Sizing, SimpleCubicBoxAndPhi) {
     EXPECT_EQ(z.box, 26);
     EXPECT_NEAR(M_PI * std::pow(z.diameter, 3) / 6 / std::pow(z.box, 3), 0.125, 1e-12);
     EXPECT_NEAR(z.diameter, 16, 0.5);
-    EXPECT_DOUBLE_EQ(z.tau, 1.0);
+    EXPECT_DOUBLE_EQ(z.tau, 1.5);
 }
 
 TEST(Sizing, TargetReKeepsMachBelowLimit) {
@@ -29,10 +29,10 @@ TEST(Sizing, TargetReKeepsMachBelowLimit) {
     EXPECT_LE(z.mach_estimate, s.mach_max * (1 + 1e-12));
     EXPECT_NEAR(z.u_target * z.diameter / z.nu, 100, 1e-9);
     EXPECT_GT(z.tau, 0.5);
-    EXPECT_LT(z.tau, 1.0);
-    // Low Re keeps the default tau.
-    s.re = 1;
-    EXPECT_DOUBLE_EQ(size_drag_point(s).tau, 1.0);
+    EXPECT_LT(z.tau, 1.5);
+    // Low Re keeps the default tau (U_s = 0.5 nu/d is below the Mach limit).
+    s.re = 0.5;
+    EXPECT_DOUBLE_EQ(size_drag_point(s).tau, 1.5);
 }
 
 TEST(Sizing, BadInputNamesTheValue) {
