@@ -59,9 +59,20 @@ DragRegistry& drag_registry() {
 }
 
 DragLaw make_drag_law(const std::string& name) {
-    if (name.rfind("fitted:", 0) == 0)
-        throw InputError(fmt::format("drag law '{}': fitted laws need the fitting module's law files, "
-                                     "which this build does not read yet", name));
+    if (name.rfind("fitted:", 0) == 0) {
+        const std::string path = name.substr(7);
+        if (path.empty()) throw InputError(fmt::format("drag law '{}': give the law file, fitted:LAW.toml", name));
+        drag::FittedDrag law(drag::read_fitted_law(path));
+        const auto& s = law.spec();
+        ModelInfo info{name,
+                       s.form == "expression" ? fmt::format("fitted expression {}", s.expression)
+                                              : fmt::format("fitted form {}", s.form),
+                       "F_d, superficial Re",
+                       fmt::format("fitted data: phi {:g}-{:g}, Re {:g}-{:g}", s.phi_min, s.phi_max, s.re_min, s.re_max),
+                       s.source.empty() ? std::string("mlf fit drag") : "mlf fit drag on " + s.source};
+        const drag::DragLawInfo range = law.info();
+        return DragLaw(DragVariant{std::move(law)}, std::move(info), range);
+    }
     return drag_registry().create(name);
 }
 

@@ -11,6 +11,7 @@
 #include "closures/drag/carman_kozeny.hpp"
 #include "closures/drag/ergun.hpp"
 #include "closures/drag/ergun_wen_yu_min.hpp"
+#include "closures/drag/fitted_drag.hpp"
 #include "closures/drag/gidaspow.hpp"
 #include "closures/drag/koch_hill.hpp"
 #include "closures/drag/koch_hill_mfix.hpp"
@@ -27,7 +28,8 @@ namespace mlf {
 
 using DragVariant = std::variant<drag::SchillerNaumann, drag::Ergun, drag::WenYu, drag::Gidaspow,
                                  drag::ErgunWenYuMin, drag::KochHill, drag::KochHillMfix, drag::VanDerHoef,
-                                 drag::Bvk, drag::Tenneti, drag::Tang, drag::SyamlalObrien, drag::CarmanKozeny>;
+                                 drag::Bvk, drag::Tenneti, drag::Tang, drag::SyamlalObrien, drag::CarmanKozeny,
+                                 drag::FittedDrag>;  // fitted: a law file of `mlf fit drag`
 
 // Relations of REFERENCE.md §1, shared by every law.
 inline double F_t_from_F_d(double F_d, double phi) { return F_d / (1.0 - phi); }
@@ -78,7 +80,9 @@ void register_builtin_drag_laws(DragRegistry& registry);
 DragRegistry& drag_registry();
 
 // Resolves a name as users type it: a registered name, or "fitted:PATH" for a law file written
-// by `mlf fit drag`. Throws InputError with the nearest names for an unknown one.
+// by `mlf fit drag` (closures/drag/fitted_drag.hpp; PATH relative to the working directory; its
+// validity range is the (phi, Re) range of the fitted data). Throws InputError with the nearest
+// names for an unknown one, or naming file, line and key for a bad law file.
 DragLaw make_drag_law(const std::string& name);
 
 // Checks (φ, Re) for evaluation; throws InputError naming the bad value.

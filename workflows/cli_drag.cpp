@@ -1,4 +1,5 @@
 // mlf drag list | eval | compare
+#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -102,12 +103,19 @@ void add_drag_commands(CLI::App& app) {
     compare->add_option("--laws", *laws, "Comma-separated law names")->capture_default_str();
     compare->add_option("--re", *res, "Comma-separated Reynolds numbers of the curves against phi")->capture_default_str();
     compare->add_option("--out", *out, "Output folder")->capture_default_str();
+    compare->add_option("--data", s->data, "Drag table (CSV or HDF5: phi, re, F_d, optional sigma) to compare with");
+    compare->add_option("--data-target", s->data_target, "Column of the data table: F_d or F_t")->capture_default_str();
+    compare->add_option("--bench", s->bench,
+                        "Google Benchmark JSON of bench_drag_laws: adds the chart of cost against deviation");
     compare->add_flag("--no-plots", [s](std::int64_t) { s->plots = false; }, "Write the tables only");
     compare->add_flag("--json", *json, "Print a JSON summary");
     compare->callback([s, laws, res, out, json] {
         s->laws = split(*laws, ',');
         if (s->laws.empty()) throw InputError("--laws: give at least one law");
-        for (const auto& l : s->laws) make_drag_law(l);  // all names checked before anything is written
+        // All names checked before anything is written; fitted:@fit is the law file in --out.
+        for (const auto& l : s->laws) make_drag_law(resolve_law_name(l, *out, s->fit_law));
+        if (!s->bench.empty() && !std::filesystem::is_regular_file(s->bench))
+            throw InputError(fmt::format("--bench: file '{}' does not exist", s->bench));
         s->re.clear();
         for (const auto& r : split(*res, ',')) {
             double x = 0;

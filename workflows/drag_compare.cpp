@@ -1,16 +1,23 @@
 #include "workflows/drag_compare.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "closures/drag_law.hpp"
+#include "core/atomic_file.hpp"
 #include "core/case_file.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/timer.hpp"
 #include "workflows/plotting.hpp"
+#ifdef MLF_HAVE_FITTING
+#include "fitting/drag_table.hpp"
+#endif
 
 namespace mlf {
 
@@ -32,7 +39,8 @@ std::string check_law_names(const CaseValue& v) {
 
 void add_compare_schema(CaseSchema& schema) {
     TableSpec& t = schema.table("compare", "drag-law comparison: F_d of several laws over phi and Re");
-    t.key("laws", ValueType::StringList, "drag laws by name (mlf drag list), or fitted:LAW.toml")
+    t.key("laws", ValueType::StringList,
+          "drag laws by name (mlf drag list), fitted:LAW.toml, or fitted:@fit for this run's [fit] law")
         .default_value(default_compare_laws())
         .check(check_law_names);
     t.key("re", ValueType::RealList, "Reynolds numbers of the curves against phi").default_value(std::vector<double>{1, 10, 100, 300}).min(0.0);
@@ -47,6 +55,9 @@ void add_compare_schema(CaseSchema& schema) {
     t.key("re_max", ValueType::Real, "upper end of the Re axis").default_value(1000.0).min(0.0, false);
     t.key("n_re", ValueType::Integer, "points on the Re axis").default_value(std::int64_t{96}).min(2).max(100000);
     t.key("plots", ValueType::Boolean, "draw the charts with matplotlib").default_value(true);
+    t.key("data", ValueType::String, "drag table to compare the laws with (CSV or HDF5: phi, re, F_d, optional sigma)");
+    t.key("data_target", ValueType::String, "column of the data table").default_value(std::string("F_d")).choices({"F_d", "F_t"});
+    t.key("bench", ValueType::String, "Google Benchmark JSON of bench_drag_laws: chart of cost against deviation");
 }
 
 DragCompareSettings compare_settings_from_case(const CaseTable& c) {
@@ -61,59 +72,199 @@ DragCompareSettings compare_settings_from_case(const CaseTable& c) {
     s.re_max = c.real("re_max");
     s.n_re = static_cast<int>(c.integer("n_re"));
     s.plots = c.boolean("plots");
+    if (c.has("data")) s.data = c.string("data");
+    s.data_target = c.string("data_target");
+    if (c.has("bench")) s.bench = c.string("bench");
     if (s.phi_min >= s.phi_max)
         throw InputError(fmt::format("{}: compare.phi_min ({}) must be below compare.phi_max ({})", c.path(),
                                      s.phi_min, s.phi_max));
     if (s.re_min >= s.re_max)
         throw InputError(fmt::format("{}: compare.re_min ({}) must be below compare.re_max ({})", c.path(), s.re_min,
                                      s.re_max));
+    if (!s.bench.empty() && !std::filesystem::is_regular_file(s.bench))
+        throw InputError(fmt::format("{}: compare.bench file '{}' does not exist", c.path(), s.bench));
     return s;
 }
 
-void run_drag_compare(const DragCompareSettings& s, Manifest& manifest) {
-    Timer timer;
-    std::vector<DragLaw> laws;
-    for (const auto& name : s.laws) laws.push_back(make_drag_law(name));
+std::string resolve_law_name(const std::string& name, const std::filesystem::path& run_dir, const std::string& fit_law) {
+    if (name == "fitted:@fit") return "fitted:" + (fit_law.empty() ? (run_dir / "drag_law.toml").string() : fit_law);
+    return name;
+}
 
+namespace {
+
+struct NamedLaw {
+    DragLaw law;
+    std::string label;      // in tables and charts
+    std::string bench_key;  // benchmark name of bench_drag_laws
+};
+
+std::vector<NamedLaw> resolve_laws(const DragCompareSettings& s, const std::filesystem::path& run_dir) {
+    std::vector<NamedLaw> out;
+    for (const auto& name : s.laws) {
+        const std::string resolved = resolve_law_name(name, run_dir, s.fit_law);
+        DragLaw law = make_drag_law(resolved);
+        std::string label = name, key = name;
+        if (resolved.rfind("fitted:", 0) == 0) {
+            label = "fitted:" + std::filesystem::path(resolved.substr(7)).stem().string();
+            const auto& v = law.variant();
+            if (const auto* f = std::get_if<drag::FittedDrag>(&v)) key = "fitted_" + f->spec().form;
+        }
+        for (const auto& o : out)
+            if (o.label == label) label += fmt::format("#{}", out.size() + 1);
+        out.push_back({std::move(law), label, key});
+    }
+    return out;
+}
+
+// Distinct values of a noisy column: members within 5 % of a group's first value join it.
+std::vector<double> distinct_groups(const std::vector<double>& values) {
+    std::vector<double> groups;
+    for (double v : values) {
+        bool found = false;
+        for (double g : groups) found = found || std::abs(v - g) <= 0.05 * std::max(std::abs(g), 1e-12);
+        if (!found) groups.push_back(v);
+    }
+    std::sort(groups.begin(), groups.end());
+    return groups;
+}
+
+double group_of(double v, const std::vector<double>& groups) {
+    for (double g : groups)
+        if (std::abs(v - g) <= 0.05 * std::max(std::abs(g), 1e-12)) return g;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string num(double x) { return std::isfinite(x) ? fmt::format("{:.8g}", x) : std::string("nan"); }
+
+void write_curves(const DragCompareSettings& s, const std::vector<NamedLaw>& laws, const std::vector<double>& re_values,
+                  const std::vector<double>& phi_values, Manifest& manifest) {
     CsvTable by_phi;
     by_phi.columns = {"law", "re", "phi", "F_d", "F_t", "F_d_eps2", "extrapolated"};
-    std::vector<double> re_values = s.re;
-    bool has_re1 = false;
-    for (double r : re_values) has_re1 = has_re1 || r == 1.0;
-    if (!has_re1) re_values.push_back(1.0);  // the Fig. 2 form needs Re = 1
-    for (const auto& law : laws) {
-        for (double re : re_values) {
+    for (const auto& l : laws)
+        for (double re : re_values)
             for (int i = 0; i < s.n_phi; ++i) {
                 const double phi = s.phi_min + (s.phi_max - s.phi_min) * i / (s.n_phi - 1);
-                const double F_d = law.F_d(phi, re);
-                by_phi.rows.push_back({law.info().name, fmt::format("{:g}", re), fmt::format("{:.6g}", phi),
-                                       fmt::format("{:.8g}", F_d), fmt::format("{:.8g}", F_t_from_F_d(F_d, phi)),
-                                       fmt::format("{:.8g}", F_d * (1 - phi) * (1 - phi)),
-                                       law.extrapolated(phi, re) ? "1" : "0"});
+                const double F_d = l.law.F_d(phi, re);
+                by_phi.rows.push_back({l.label, fmt::format("{:g}", re), fmt::format("{:.6g}", phi), num(F_d),
+                                       num(F_t_from_F_d(F_d, phi)), num(F_d * (1 - phi) * (1 - phi)),
+                                       l.law.extrapolated(phi, re) ? "1" : "0"});
             }
-        }
-    }
     CsvTable by_re;
     by_re.columns = {"law", "phi", "re", "F_d", "F_t", "extrapolated"};
-    for (const auto& law : laws) {
-        for (double phi : s.phi_at) {
+    for (const auto& l : laws)
+        for (double phi : phi_values)
             for (int i = 0; i < s.n_re; ++i) {
                 const double re = s.re_min * std::pow(s.re_max / s.re_min, double(i) / (s.n_re - 1));
-                const double F_d = law.F_d(phi, re);
-                by_re.rows.push_back({law.info().name, fmt::format("{:g}", phi), fmt::format("{:.6g}", re),
-                                      fmt::format("{:.8g}", F_d), fmt::format("{:.8g}", F_t_from_F_d(F_d, phi)),
-                                      law.extrapolated(phi, re) ? "1" : "0"});
+                const double F_d = l.law.F_d(phi, re);
+                by_re.rows.push_back({l.label, fmt::format("{:g}", phi), fmt::format("{:.6g}", re), num(F_d),
+                                      num(F_t_from_F_d(F_d, phi)), l.law.extrapolated(phi, re) ? "1" : "0"});
             }
-        }
-    }
     write_csv(manifest.path("drag_vs_phi.csv"), by_phi);
     manifest.add_file("drag_vs_phi.csv", "F_d and F_t of each law against phi at each Re");
     write_csv(manifest.path("drag_vs_re.csv"), by_re);
     manifest.add_file("drag_vs_re.csv", "F_d and F_t of each law against Re at each phi");
+}
+
+#ifdef MLF_HAVE_FITTING
+struct DataComparison {
+    fitting::DragData data;
+    std::vector<double> re_groups, phi_groups;
+};
+
+DataComparison load_data(const DragCompareSettings& s) {
+    DataComparison d{fitting::read_drag_table(s.data, s.data_target), {}, {}};
+    d.re_groups = distinct_groups(d.data.re);
+    d.phi_groups = distinct_groups(d.data.phi);
+    return d;
+}
+
+void write_deviations(const DataComparison& dc, const std::vector<NamedLaw>& laws, Manifest& manifest) {
+    const auto& d = dc.data;
+    CsvTable data;
+    data.columns = {"phi", "re", "F_d", "sigma_F_d", "re_group", "phi_group"};
+    for (std::size_t i = 0; i < d.size(); ++i)
+        data.rows.push_back({num(d.phi[i]), num(d.re[i]), num(d.F_d(i)), num(d.sigma_F_d(i)),
+                             fmt::format("{:g}", group_of(d.re[i], dc.re_groups)),
+                             fmt::format("{:g}", group_of(d.phi[i], dc.phi_groups))});
+    write_csv(manifest.path("drag_data.csv"), data);
+    manifest.add_file("drag_data.csv", "the compared data: F_d and its sigma at each (phi, Re)");
+
+    CsvTable points, summary;
+    points.columns = {"law", "phi", "re", "F_d_data", "F_d_law", "rel_deviation", "extrapolated"};
+    summary.columns = {"law", "bench_key", "rms_rel_deviation", "max_rel_deviation", "mean_rel_deviation", "n_points",
+                       "n_extrapolated"};
+    struct Row {
+        std::string law;
+        double rms, max, mean;
+        int n_extrap;
+    };
+    std::vector<Row> rows;
+    for (const auto& l : laws) {
+        double s2 = 0, mx = 0, sum = 0;
+        int n_extrap = 0;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            const double F = l.law.F_d(d.phi[i], d.re[i]);
+            const double rel = (F - d.F_d(i)) / d.F_d(i);
+            const bool ex = l.law.extrapolated(d.phi[i], d.re[i]);
+            n_extrap += ex;
+            s2 += rel * rel;
+            sum += rel;
+            mx = std::max(mx, std::abs(rel));
+            points.rows.push_back({l.label, num(d.phi[i]), num(d.re[i]), num(d.F_d(i)), num(F), num(rel), ex ? "1" : "0"});
+        }
+        const double n = static_cast<double>(d.size());
+        rows.push_back({l.label, std::sqrt(s2 / n), mx, sum / n, n_extrap});
+        summary.rows.push_back({l.label, l.bench_key, num(std::sqrt(s2 / n)), num(mx), num(sum / n),
+                                std::to_string(d.size()), std::to_string(n_extrap)});
+    }
+    write_csv(manifest.path("deviation_points.csv"), points);
+    manifest.add_file("deviation_points.csv", "relative deviation (F_law - F_data)/F_data of each law at each point");
+    write_csv(manifest.path("deviation_summary.csv"), summary);
+    manifest.add_file("deviation_summary.csv", "RMS and maximum relative deviation of each law from the data");
+    std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.rms < b.rms; });
+    std::string md = fmt::format("Deviation of each law from `{}` ({} points), (F_law - F_data)/F_data, sorted by RMS.\n\n"
+                                 "| law | RMS deviation | max deviation | mean deviation | points outside law's range |\n"
+                                 "|---|---|---|---|---|\n",
+                                 d.source, d.size());
+    for (const auto& r : rows)
+        md += fmt::format("| {} | {:.2f} % | {:.2f} % | {:+.2f} % | {} |\n", r.law, 100 * r.rms, 100 * r.max, 100 * r.mean,
+                          r.n_extrap);
+    write_file_atomic(manifest.path("deviation_summary.md"), md);
+    manifest.add_file("deviation_summary.md", "RMS and maximum deviation per law (Markdown)");
+    spdlog::info("drag compare: closest law to the data is {} (RMS {:.2f} %)", rows.front().law, 100 * rows.front().rms);
+}
+#endif
+
+}  // namespace
+
+void run_drag_compare(const DragCompareSettings& s, Manifest& manifest) {
+    Timer timer;
+    const std::vector<NamedLaw> laws = resolve_laws(s, manifest.run_dir());
+    std::vector<double> re_values = s.re, phi_values = s.phi_at;
+#ifdef MLF_HAVE_FITTING
+    std::optional<DataComparison> dc;
+    if (!s.data.empty()) {
+        dc = load_data(s);
+        // Curves at the data's own Re and φ values, so the points sit on them (at most 8 each).
+        if (dc->re_groups.size() <= 8) re_values = dc->re_groups;
+        if (dc->phi_groups.size() <= 6) phi_values = dc->phi_groups;
+    }
+#else
+    if (!s.data.empty()) throw InputError("compare data: this build has no fitting module to read drag tables");
+#endif
+    if (std::find(re_values.begin(), re_values.end(), 1.0) == re_values.end())
+        re_values.push_back(1.0);  // the Fig. 2 form needs Re = 1
+    write_curves(s, laws, re_values, phi_values, manifest);
+#ifdef MLF_HAVE_FITTING
+    if (dc) write_deviations(*dc, laws, manifest);
+#endif
     spdlog::info("drag compare: {} laws, tables written to {}", laws.size(), manifest.run_dir().string());
 
     if (s.plots) {
-        const auto files = run_plot_script("drag_compare.py", {manifest.run_dir().string()});
+        std::vector<std::string> args{manifest.run_dir().string()};
+        if (!s.bench.empty()) args.push_back(s.bench);
+        const auto files = run_plot_script("drag_compare.py", args);
         for (const auto& f : files) {
             const auto rel = std::filesystem::relative(f, manifest.run_dir()).string();
             manifest.add_file(rel, "chart");

@@ -1,15 +1,28 @@
 #include "workflows/stages.hpp"
 
 #include "workflows/drag_compare.hpp"
+#ifdef MLF_HAVE_FITTING
+#include "fitting/fit_stage.hpp"
+#endif
 
 namespace mlf {
 
 namespace {
 std::vector<Stage> register_builtin_stages() {
     std::vector<Stage> stages;
-    stages.push_back({"compare", "drag-law comparison: tables and charts",
+#ifdef MLF_HAVE_FITTING
+    stages.push_back({"fit", "Ceres fit of a drag law to a drag table",
                       [](const Case& c, Manifest& m, const RunOptions&) {
-                          run_drag_compare(compare_settings_from_case(c.root.table("compare")), m);
+                          fitting::run_fit_stage(fitting::fit_settings_from_case(c.root.table("fit")), m);
+                      }});
+#endif
+    stages.push_back({"compare", "drag-law comparison: tables and charts",
+                      [](const Case& c, Manifest& m, const RunOptions& o) {
+                          DragCompareSettings s = compare_settings_from_case(c.root.table("compare"));
+                          // "fitted:@fit" names the law the [fit] stage of this case writes.
+                          if (c.root.has_table("fit"))
+                              s.fit_law = (o.stage_output("fit") / c.root.table("fit").string("out")).string();
+                          run_drag_compare(s, m);
                       }});
     return stages;
 }

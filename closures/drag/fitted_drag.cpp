@@ -1,0 +1,223 @@
+#include "closures/drag/fitted_drag.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.hpp"
+#include "core/case_file.hpp"
+#include "core/errors.hpp"
+#include "core/strings.hpp"
+
+namespace mlf::drag {
+
+namespace {
+const CaseSchema& law_schema() {
+    static const CaseSchema schema = [] {
+        CaseSchema s;
+        TableSpec& r = s.root();
+        r.key("format_version", ValueType::Integer, "LAW.toml format version").required().min(1).max(1);
+        r.key("form", ValueType::String, "built-in form name or \"expression\"").required();
+        r.key("expression", ValueType::String, "muparser expression in phi, re and the parameters");
+        r.key("convention", ValueType::String, "what the form returns").default_value(std::string("F_d")).choices({"F_d", "F_t"});
+        r.key("free", ValueType::StringList, "the fitted parameters").default_value(std::vector<std::string>{});
+        r.key("covariance", ValueType::RealList, "covariance of the free parameters, row-major")
+            .default_value(std::vector<double>{});
+        r.table("parameters", "every parameter of the form: name = value").open();
+        TableSpec& range = r.table("range", "(phi, Re) range of the fitted data");
+        range.key("phi_min", ValueType::Real, "smallest phi of the data").required().min(0.0).max(1.0, false);
+        range.key("phi_max", ValueType::Real, "largest phi of the data").required().min(0.0).max(1.0, false);
+        range.key("re_min", ValueType::Real, "smallest Re of the data").required().min(0.0);
+        range.key("re_max", ValueType::Real, "largest Re of the data").required().min(0.0);
+        TableSpec& fit = r.table("fit", "summary of the fit that wrote the file").optional();
+        fit.key("source", ValueType::String, "fitted table").default_value(std::string());
+        fit.key("target", ValueType::String, "fitted column").default_value(std::string("F_d")).choices({"F_d", "F_t"});
+        fit.key("n_points", ValueType::Integer, "data points").default_value(std::int64_t{0}).min(0);
+        fit.key("rms_rel_error", ValueType::Real, "RMS relative error").default_value(0.0).min(0.0);
+        fit.key("max_rel_error", ValueType::Real, "maximum relative error").default_value(0.0).min(0.0);
+        fit.key("cv_rms_rel_error", ValueType::Real, "k-fold cross-validated RMS relative error").default_value(0.0);
+        fit.key("reduced_chi2", ValueType::Real, "2 cost/(N-P)").default_value(0.0);
+        return s;
+    }();
+    return schema;
+}
+
+std::string where(const std::filesystem::path& file, const CaseTable& t, const std::string& key) {
+    const int line = t.line(key);
+    return line > 0 ? fmt::format("{}:{}: {}", file.string(), line, key) : fmt::format("{}: {}", file.string(), key);
+}
+}  // namespace
+
+double FittedLawSpec::value(const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return values[i];
+    throw InputError(fmt::format("fitted law has no parameter '{}'{}", name, did_you_mean(name, names)));
+}
+
+FittedLawSpec read_fitted_law(const std::filesystem::path& file) {
+    if (!std::filesystem::is_regular_file(file))
+        throw InputError(fmt::format("fitted drag law file '{}' does not exist", file.string()));
+    const Case c = read_case(file, law_schema());
+    const CaseTable& r = c.root;
+    FittedLawSpec s;
+    s.form = r.string("form");
+    s.convention = r.string("convention");
+    s.free = r.strings("free");
+    s.covariance = r.reals("covariance");
+    const CaseTable& params = r.table("parameters");
+    if (s.form == "expression") {
+        if (!r.has("expression"))
+            throw InputError(fmt::format("{}: form = \"expression\" needs an 'expression' key", file.string()));
+        s.expression = r.string("expression");
+        for (const auto& [name, v] : params.values()) {
+            if (!std::holds_alternative<double>(v))
+                throw InputError(fmt::format("{} must be a number", where(file, params, "parameters." + name)));
+            s.names.push_back(name);
+            s.values.push_back(std::get<double>(v));
+        }
+    } else {
+        const auto form = drag_form_by_name(s.form);
+        if (!form)
+            throw InputError(fmt::format("{}: unknown drag form '{}'{}; known: {}, expression", where(file, r, "form"),
+                                         s.form, did_you_mean(s.form, drag_form_names()), join(drag_form_names(), ", ")));
+        if (r.has("expression") && r.line("expression") > 0)
+            throw InputError(fmt::format("{}: only form = \"expression\" takes an expression", where(file, r, "expression")));
+        if (s.convention != "F_d")
+            throw InputError(fmt::format("{}: built-in forms return F_d", where(file, r, "convention")));
+        std::vector<std::string> expected;
+        for (const auto& p : form_parameters(*form)) expected.emplace_back(p.name);
+        for (const auto& [name, v] : params.values())
+            if (std::find(expected.begin(), expected.end(), name) == expected.end())
+                throw InputError(fmt::format("{}: form {} has no parameter '{}'{}; its parameters: {}",
+                                             where(file, params, name), s.form, name, did_you_mean(name, expected),
+                                             join(expected, ", ")));
+        for (const auto& name : expected) {
+            if (!params.has(name))
+                throw InputError(fmt::format("{}: [parameters] lacks '{}' of form {}", file.string(), name, s.form));
+            const auto& v = params.values().at(name);
+            if (!std::holds_alternative<double>(v))
+                throw InputError(fmt::format("{} must be a number", where(file, params, name)));
+            s.names.push_back(name);
+            s.values.push_back(std::get<double>(v));
+        }
+    }
+    if (s.names.empty()) throw InputError(fmt::format("{}: [parameters] is empty", file.string()));
+    for (const auto& f : s.free)
+        if (std::find(s.names.begin(), s.names.end(), f) == s.names.end())
+            throw InputError(fmt::format("{}: free parameter '{}' is not in [parameters]{}", where(file, r, "free"), f,
+                                         did_you_mean(f, s.names)));
+    if (!s.covariance.empty() && s.covariance.size() != s.free.size() * s.free.size())
+        throw InputError(fmt::format("{}: has {} entries, expected len(free)^2 = {}", where(file, r, "covariance"),
+                                     s.covariance.size(), s.free.size() * s.free.size()));
+    const CaseTable& range = r.table("range");
+    s.phi_min = range.real("phi_min");
+    s.phi_max = range.real("phi_max");
+    s.re_min = range.real("re_min");
+    s.re_max = range.real("re_max");
+    if (s.phi_min > s.phi_max || s.re_min > s.re_max)
+        throw InputError(fmt::format("{}: [range] minimum above maximum", file.string()));
+    if (r.has_table("fit")) {
+        const CaseTable& f = r.table("fit");
+        s.source = f.string("source");
+        s.target = f.string("target");
+        s.n_points = static_cast<int>(f.integer("n_points"));
+        s.rms_rel_error = f.real("rms_rel_error");
+        s.max_rel_error = f.real("max_rel_error");
+        s.cv_rms_rel_error = f.real("cv_rms_rel_error");
+        s.reduced_chi2 = f.real("reduced_chi2");
+    }
+    try {
+        FittedDrag check(s);  // the expression parses with these parameters
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: {}", file.string(), e.what()));
+    }
+    return s;
+}
+
+namespace {
+std::string toml_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+std::string toml_list(const std::vector<std::string>& v) {
+    std::vector<std::string> q;
+    for (const auto& s : v) q.push_back(toml_string(s));
+    return "[" + join(q, ", ") + "]";
+}
+}  // namespace
+
+std::string fitted_law_to_toml(const FittedLawSpec& s, const std::string& header_comment) {
+    std::string out;
+    for (const auto& line : split(header_comment, '\n')) out += "# " + line + "\n";
+    out += "format_version = 1\n";
+    out += fmt::format("form = {}\n", toml_string(s.form));
+    if (s.form == "expression") out += fmt::format("expression = {}\n", toml_string(s.expression));
+    out += fmt::format("convention = {}\n", toml_string(s.convention));
+    out += fmt::format("free = {}\n", toml_list(s.free));
+    out += "# covariance of the free parameters, row-major (len(free) x len(free))\ncovariance = [";
+    for (std::size_t i = 0; i < s.covariance.size(); ++i)
+        out += fmt::format("{}{:.17g}", i == 0 ? "" : (i % std::max<std::size_t>(1, s.free.size()) == 0 ? ",\n  " : ", "),
+                           s.covariance[i]);
+    out += "]\n\n[parameters]\n";
+    for (std::size_t i = 0; i < s.names.size(); ++i) out += fmt::format("{} = {:.17g}\n", s.names[i], s.values[i]);
+    out += fmt::format("\n[range]\nphi_min = {:.17g}\nphi_max = {:.17g}\nre_min = {:.17g}\nre_max = {:.17g}\n", s.phi_min,
+                       s.phi_max, s.re_min, s.re_max);
+    out += fmt::format("\n[fit]\nsource = {}\ntarget = {}\nn_points = {}\nrms_rel_error = {:.10g}\n"
+                       "max_rel_error = {:.10g}\ncv_rms_rel_error = {:.10g}\nreduced_chi2 = {:.10g}\n",
+                       toml_string(s.source), toml_string(s.target), s.n_points, s.rms_rel_error, s.max_rel_error,
+                       std::isfinite(s.cv_rms_rel_error) ? s.cv_rms_rel_error : -1.0, s.reduced_chi2);
+    return out;
+}
+
+void write_fitted_law(const std::filesystem::path& file, const FittedLawSpec& spec, const std::string& header_comment) {
+    write_file_atomic(file, fitted_law_to_toml(spec, header_comment));
+}
+
+FittedDrag::FittedDrag(FittedLawSpec spec) {
+    auto impl = std::make_shared<Impl>();
+    if (spec.names.size() != spec.values.size())
+        throw InputError("fitted drag law: parameter names and values differ in number");
+    if (spec.form == "expression") {
+        if (spec.convention != "F_d" && spec.convention != "F_t")
+            throw InputError(fmt::format("fitted drag law: convention '{}' is neither F_d nor F_t", spec.convention));
+        impl->expression = std::make_unique<ExpressionForm>(spec.expression, spec.names);
+        impl->total_force = spec.convention == "F_t";
+    } else {
+        const auto form = drag_form_by_name(spec.form);
+        if (!form)
+            throw InputError(fmt::format("unknown drag form '{}'{}", spec.form, did_you_mean(spec.form, drag_form_names())));
+        const auto params = form_parameters(*form);
+        if (params.size() != spec.names.size())
+            throw InputError(fmt::format("drag form {} has {} parameters, the law gives {}", spec.form, params.size(),
+                                         spec.names.size()));
+        for (std::size_t i = 0; i < params.size(); ++i)
+            if (params[i].name != spec.names[i])
+                throw InputError(fmt::format("drag form {}: parameter {} is '{}', expected '{}'", spec.form, i,
+                                             spec.names[i], params[i].name));
+        impl->form = *form;
+    }
+    impl->spec = std::move(spec);
+    impl_ = std::move(impl);
+}
+
+double FittedDrag::eval(double phi, double re) const {
+    const auto& v = impl_->spec.values;
+    if (impl_->expression) {
+        const double f = impl_->expression->eval(phi, re, v.data());
+        return impl_->total_force ? (1.0 - phi) * f : f;
+    }
+    return std::visit([&](const auto& f) { return f.F_d(phi, re, v.data()); }, impl_->form);
+}
+
+DragLawInfo FittedDrag::info() const {
+    const auto& s = impl_->spec;
+    return DragLawInfo{"fitted", "drag law fitted by mlf fit drag", "F_d", "this project's fit", s.phi_min, s.phi_max,
+                       s.re_min, s.re_max};
+}
+
+}  // namespace mlf::drag

@@ -1,0 +1,117 @@
+// Drag tables: CSV and HDF5 reading, sigma columns, and every malformed input named by row and
+// column (InputError, exit status 2 at the command line).
+#include <fstream>
+
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+#include "fitting/drag_fit.hpp"
+#include "fitting/drag_table.hpp"
+
+namespace mlf::fitting {
+namespace {
+
+std::filesystem::path scratch(const std::string& name, const std::string& text = {}) {
+    const auto dir = std::filesystem::temp_directory_path() / ("mlf_test_drag_table_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    if (!text.empty()) std::ofstream(dir / name) << text;
+    return dir / name;
+}
+
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError)";
+}
+
+TEST(DragTable, ReadsUserCsvWithAndWithoutSigma) {
+    const auto a = scratch("a.csv", "# comment\nphi,re,F_d\n0.1,1,2.5\n0.3,10,8.3\n");
+    const DragData d = read_drag_table(a);
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_FALSE(d.weighted());
+    EXPECT_DOUBLE_EQ(d.F_d(1), 8.3);
+    const auto b = scratch("b.csv", "phi,re,F_t,sigma\n0.5,1,40,2\n");
+    const DragData t = read_drag_table(b, "F_t");
+    EXPECT_TRUE(t.weighted());
+    EXPECT_DOUBLE_EQ(t.F_d(0), 20.0);        // F_d = (1-phi) F_t
+    EXPECT_DOUBLE_EQ(t.sigma_F_d(0), 1.0);
+    // An mlf drag table: F_d_stderr is the sigma of F_d.
+    const auto c = scratch("c.csv", "phi,re,F_d,F_t,F_d_stderr,n_cells\n0.2,5,4.5,5.625,0.05,32\n");
+    EXPECT_DOUBLE_EQ(read_drag_table(c).sigma[0], 0.05);
+}
+
+TEST(DragTable, ReadsHdf5) {
+    const auto f = scratch("t.h5");
+    {
+        H5::H5File h5(f.string(), H5F_ACC_TRUNC);
+        const std::vector<double> phi{0.1, 0.2}, re{1, 2}, F{2.4, 4.2};
+        hsize_t n = 2;
+        H5::DataSpace space(1, &n);
+        for (auto [name, v] : {std::pair{"phi", &phi}, std::pair{"re", &re}, std::pair{"F_d", &F}})
+            h5.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space).write(v->data(), H5::PredType::NATIVE_DOUBLE);
+    }
+    const DragData d = read_drag_table(f);
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_DOUBLE_EQ(d.F[1], 4.2);
+}
+
+TEST(DragTable, BadInputsNameRowAndColumn) {
+    const auto msg = [](const std::string& name, const std::string& text, const std::string& target = "F_d") {
+        return error_of([&] { read_drag_table(scratch(name, text), target); });
+    };
+    EXPECT_NE(msg("empty.csv", "phi,re,F_d\n").find("no data rows"), std::string::npos);
+    const std::string nan = msg("nan.csv", "phi,re,F_d\n0.1,1,2\n0.2,1,nan\n");
+    EXPECT_NE(nan.find("row 2"), std::string::npos) << nan;
+    EXPECT_NE(nan.find("'F_d'"), std::string::npos) << nan;
+    const std::string neg = msg("neg.csv", "phi,re,F_d\n0.1,1,2\n0.2,1,3\n-0.3,1,5\n");
+    EXPECT_NE(neg.find("row 3"), std::string::npos) << neg;
+    EXPECT_NE(neg.find("'phi'"), std::string::npos) << neg;
+    EXPECT_NE(msg("re.csv", "phi,re,F_d\n0.1,-1,2\n").find("'re'"), std::string::npos);
+    EXPECT_NE(msg("zero.csv", "phi,re,F_d\n0.1,1,0\n").find("must be > 0"), std::string::npos);
+    EXPECT_NE(msg("sig.csv", "phi,re,F_d,sigma\n0.1,1,2,0\n").find("sigma"), std::string::npos);
+    EXPECT_NE(msg("col.csv", "phi,Re,F_d\n0.1,1,2\n").find("'re'"), std::string::npos);
+    EXPECT_NE(msg("ft.csv", "phi,re,F_t\n0.1,1,2\n").find("--target F_t"), std::string::npos);
+    EXPECT_NE(msg("text.csv", "phi,re,F_d\n0.1,abc,2\n").find("'abc'"), std::string::npos);
+    EXPECT_NE(error_of([] { read_drag_table("/nonexistent.csv"); }).find("does not exist"), std::string::npos);
+    EXPECT_NE(msg("bad.h5", "not hdf5").find("HDF5"), std::string::npos);
+}
+
+TEST(FitSetup, BadParametersAndExpressions) {
+    EXPECT_NE(error_of([] { parse_parameter_option("a"); }).find("no initial value"), std::string::npos);
+    EXPECT_NE(error_of([] { parse_parameter_option("a="); }).find("no initial value"), std::string::npos);
+    EXPECT_NE(error_of([] { parse_parameter_option("a=x"); }).find("not a finite number"), std::string::npos);
+    EXPECT_NE(error_of([] { parse_parameter_option("a=1:2:0"); }).find("above upper"), std::string::npos);
+    EXPECT_NE(error_of([] { parse_parameter_option("a=5:0:1"); }).find("outside its bounds"), std::string::npos);
+    const FitParameter p = parse_parameter_option("a=1:0:");
+    EXPECT_EQ(p.lower, 0.0);
+    EXPECT_TRUE(std::isinf(p.upper));
+    const std::string unknown = error_of([] { make_fit_setup("", "a*phi + bogus*re", {"a=1"}, {}); });
+    EXPECT_NE(unknown.find("unknown symbol 'bogus'"), std::string::npos) << unknown;
+    EXPECT_NE(error_of([] { make_fit_setup("", "a*phi", {"a=1", "b=2"}, {}); }).find("does not appear"), std::string::npos);
+    EXPECT_NE(error_of([] { make_fit_setup("", "a*phi+", {"a=1"}, {}); }).find("syntax error"), std::string::npos);
+    EXPECT_NE(error_of([] { make_fit_setup("", "a*phi", {}, {}); }).find("--param"), std::string::npos);
+    EXPECT_NE(error_of([] { make_fit_setup("bvk_lik", "", {}, {}); }).find("bvk_like"), std::string::npos);
+    EXPECT_NE(error_of([] { make_fit_setup("bvk_like", "", {"zz=1"}, {}); }).find("no parameter 'zz'"), std::string::npos);
+    EXPECT_NE(error_of([] { make_fit_setup("bvk_like", "", {}, {"a_carmen"}); }).find("a_carman"), std::string::npos);
+    // Built-in form: --param frees the parameter unless --free says otherwise.
+    const DragFitSetup s = make_fit_setup("bvk_like", "", {"p_re=0.3:0.1:0.6"}, {});
+    EXPECT_TRUE(s.parameters[5].free);
+    EXPECT_DOUBLE_EQ(s.parameters[5].initial, 0.3);
+    EXPECT_TRUE(s.parameters[0].free);
+    EXPECT_FALSE(s.parameters[6].free);
+    // Too few points for the free parameters.
+    DragData d;
+    d.source = "tiny";
+    d.phi = {0.1, 0.2};
+    d.re = {1, 1};
+    d.F = {2, 4};
+    EXPECT_NE(error_of([&] { fit_drag(d, make_fit_setup("bvk_like", "", {}, {})); }).find("cannot determine"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace mlf::fitting

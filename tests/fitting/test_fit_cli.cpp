@@ -1,0 +1,148 @@
+// The fit and compare commands end to end through the mlf executable ($MLF_EXE): the --json
+// object, the law file used by name, the cases, and exit status 2 with no output for bad input.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Run {
+    int status;
+    std::string out;  // stdout
+    std::string err;  // stderr
+};
+
+std::filesystem::path scratch(const std::string& name, const std::string& text = {}) {
+    const auto dir = std::filesystem::temp_directory_path() / ("mlf_test_fit_cli_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    if (!text.empty()) std::ofstream(dir / name) << text;
+    return dir / name;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+Run mlf(const std::string& args) {
+    const char* exe = std::getenv("MLF_EXE");
+    EXPECT_NE(exe, nullptr) << "MLF_EXE is not set (run through ctest)";
+    const auto err = scratch("stderr.txt");
+    const std::string cmd = std::string(exe) + " -q " + args + " 2>" + err.string();
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+const std::string kTable = "cases/data/example_drag_table.csv";
+
+TEST(FitCli, JsonObjectAndLawFileUsedByName) {
+    const auto law = scratch("law.toml");
+    std::filesystem::remove(law);
+    const Run r = mlf("fit drag " + kTable + " --form bvk_like --out " + law.string() + " --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"form", "parameters", "stderr", "rms_rel_error", "max_rel_error", "cv_rms_rel_error",
+                            "n_points", "correlation", "reduced_chi2", "aic", "bic"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["form"], "bvk_like");
+    EXPECT_EQ(j["n_points"], 36);
+    // The table is BVK with 3 % noise and sigma = 3 %: the fit recovers the published a_carman = 10
+    // within 3 standard errors and its residual scatter is the noise.
+    const double a = j["parameters"]["a_carman"], sa = j["stderr"]["a_carman"];
+    EXPECT_LT(std::abs(a - 10.0), 3 * sa);
+    EXPECT_NEAR(j["rms_rel_error"].get<double>(), 0.03, 0.012);
+    ASSERT_TRUE(std::filesystem::exists(law));
+    const Run e = mlf("drag eval fitted:" + law.string() + " --phi 0.3 --re 10 --json");
+    ASSERT_EQ(e.status, 0) << e.err;
+    const auto ej = nlohmann::json::parse(e.out);
+    EXPECT_FALSE(ej["extrapolated"].get<bool>());
+    EXPECT_NEAR(ej["F_d"].get<double>(), 8.28, 0.3);  // BVK: 8.28 at (0.3, 10), REFERENCE.md §2.12
+    const Run x = mlf("drag eval fitted:" + law.string() + " --phi 0.65 --re 10 --json");
+    EXPECT_TRUE(nlohmann::json::parse(x.out)["extrapolated"].get<bool>());
+}
+
+TEST(FitCli, ExpressionFitFromTheIssue) {
+    const Run r = mlf("fit drag " + kTable +
+                      " --expr \"a*10*phi/(1-phi)^2 + b*(1-phi)^2*(1+1.5*sqrt(phi))\" --param a=1 --param b=1:0:10 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["form"], "expression");
+    EXPECT_EQ(j["parameters"].size(), 2u);
+}
+
+void expect_bad_input(const std::string& args, const std::string& fragment) {
+    const auto law = scratch("bad_law.toml");
+    std::filesystem::remove(law);
+    const Run r = mlf(args + " --out " + law.string());
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << args << "\nstderr: " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(law)) << "partial output for: " << args;
+}
+
+TEST(FitCli, BadInputsExitWithStatus2) {
+    const auto empty = scratch("empty.csv", "phi,re,F_d\n");
+    const auto nan = scratch("nan.csv", "phi,re,F_d\n0.1,1,2\n0.2,1,NaN\n0.3,1,7\n");
+    const auto neg = scratch("neg.csv", "phi,re,F_d\n0.1,1,2\n-0.2,1,4\n0.3,1,7\n");
+    expect_bad_input("fit drag " + empty.string() + " --form bvk_like", "no data rows");
+    expect_bad_input("fit drag " + nan.string() + " --form bvk_like", "row 2");
+    expect_bad_input("fit drag " + neg.string() + " --form bvk_like", "'phi'");
+    expect_bad_input("fit drag " + kTable + " --expr \"a*phi + c*re\" --param a=1", "unknown symbol 'c'");
+    expect_bad_input("fit drag " + kTable + " --expr \"a*phi\" --param a", "no initial value");
+    expect_bad_input("fit drag " + kTable + " --form bvk_lik", "bvk_like");
+    expect_bad_input("fit drag " + kTable + " --form bvk_like --target F_x", "F_x");
+    expect_bad_input("fit drag /nonexistent.csv --form bvk_like", "does not exist");
+    const Run e = mlf("drag eval fitted:/nonexistent/law.toml --phi 0.3 --re 1");
+    EXPECT_EQ(e.status, 2);
+}
+
+TEST(FitCli, CasesRunAndCompareWithData) {
+    const auto dir = scratch("fit_case");
+    std::filesystem::remove_all(dir);
+    const Run c = mlf("check cases/fit_example.toml");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const Run r = mlf("run cases/fit_example.toml --out " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* f : {"drag_law.toml", "fit_report.json", "fit_parameters.md", "fit_residuals.csv"})
+        EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+    // Compare against the data, the fitted law of that run among the laws (tables only).
+    const auto cmp = scratch("compare");
+    std::filesystem::remove_all(cmp);
+    const Run k = mlf("drag compare --data " + kTable + " --laws bvk,tenneti,fitted:" + (dir / "drag_law.toml").string() +
+                      " --no-plots --out " + cmp.string());
+    ASSERT_EQ(k.status, 0) << k.err;
+    std::ifstream in(cmp / "deviation_summary.csv");
+    std::string line;
+    std::getline(in, line);
+    std::map<std::string, double> rms;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::string law, key, v;
+        std::getline(ss, law, ',');
+        std::getline(ss, key, ',');
+        std::getline(ss, v, ',');
+        rms[law] = std::stod(v);
+    }
+    ASSERT_EQ(rms.size(), 3u);
+    // The data are BVK with 3 % noise: BVK deviates by the noise, the fitted law no more than
+    // BVK plus a little, Tenneti by the known 20-30 % finite-Re discrepancy (REFERENCE.md §2.12).
+    EXPECT_NEAR(rms["bvk"], 0.03, 0.012);
+    EXPECT_LT(rms["fitted:drag_law"], rms["bvk"] + 0.005);
+    EXPECT_GT(rms["tenneti"], 0.10);
+    EXPECT_TRUE(std::filesystem::exists(cmp / "deviation_summary.md"));
+    // Bad data for compare: exit 2.
+    const auto neg = scratch("neg.csv", "phi,re,F_d\n0.1,1,2\n-0.2,1,4\n");
+    EXPECT_EQ(mlf("drag compare --data " + neg.string() + " --laws bvk --no-plots --out " + cmp.string()).status, 2);
+}
+
+}  // namespace
