@@ -1,0 +1,322 @@
+#include "dpm/granular_scenes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "closures/ktgf/algebraic_theta.hpp"
+#include "closures/ktgf/dissipation_lun.hpp"
+#include "closures/ktgf/shear_viscosity_gidaspow.hpp"
+#include "closures/ktgf/g0_carnahan_starling.hpp"
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "dpm/periodic_dem.hpp"
+
+namespace mlf::dpm {
+
+namespace {
+Species granular_species(const GranularMaterial& m) {
+    Species s;
+    s.name = "grain";
+    s.diameter = m.diameter;
+    s.density = m.density;
+    return s;
+}
+
+double g0_cs(double phi) { return ktgf::CarnahanStarling{}.g0(phi); }
+
+void check_material(const GranularMaterial& m) {
+    if (!(m.diameter > 0.0) || !(m.density > 0.0) || !(m.k_n > 0.0))
+        throw InputError("granular scene: diameter, density and k_n must be positive");
+    if (!(m.dt_fraction > 0.0) || m.dt_fraction > 0.1)
+        throw InputError(fmt::format("granular scene: dt_fraction = {} must lie in (0, 0.1]", m.dt_fraction));
+}
+
+void check_fraction(double phi) {
+    if (!(phi > 0.0) || phi > 0.5)
+        throw InputError(fmt::format("granular scene: solid fraction {} must lie in (0, 0.5]", phi));
+}
+
+// Fills a cubic box of edge L with N spheres on a simple cubic lattice (jittered within the free
+// space of each site) and Maxwellian peculiar velocities of exactly Θ about the mean flow.
+PeriodicDem make_scene(const GranularMaterial& m, int n, double phi, double shear_rate, double theta,
+                       std::uint64_t seed) {
+    check_material(m);
+    check_fraction(phi);
+    if (n < 8) throw InputError(fmt::format("granular scene: {} particles are too few (at least 8)", n));
+    const double d = m.diameter;
+    const double L = std::cbrt(n * kPi * d * d * d / (6.0 * phi));
+    const int sites = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
+    const double a = L / sites;
+    if (a <= d * 1.0001)
+        throw InputError(fmt::format("granular scene: solid fraction {} is too dense for the lattice start with {} "
+                                     "particles (site spacing {:.4g} d)",
+                                     phi, n, a / d));
+    PeriodicDemSettings ps;
+    ps.box = {L, L, L};
+    ps.shear_rate = shear_rate;
+    ps.dt = granular_time_step(m);
+    PeriodicDem dem(granular_species(m), granular_contact(m), m.contact_end, ps);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(-0.5 * (a - d), 0.5 * (a - d));
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    std::vector<int> order(static_cast<std::size_t>(sites) * sites * sites);
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int k = 0; k < n; ++k) {
+        const int s = order[k], ix = s % sites, iy = (s / sites) % sites, iz = s / (sites * sites);
+        const double z = (iz + 0.5) * a + jitter(rng);
+        dem.add((ix + 0.5) * a + jitter(rng), (iy + 0.5) * a + jitter(rng), z, gauss(rng), gauss(rng), gauss(rng));
+    }
+    Particles& p = dem.particles();
+    double mean[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < p.size(); ++i) mean[0] += p.vx[i], mean[1] += p.vy[i], mean[2] += p.vz[i];
+    for (double& v : mean) v /= n;
+    double c2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.vx[i] -= mean[0], p.vy[i] -= mean[1], p.vz[i] -= mean[2];
+        c2 += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    }
+    const double scale = std::sqrt(3.0 * n * theta / c2);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.vx[i] = scale * p.vx[i] + dem.mean_flow(p.z[i]);
+        p.vy[i] *= scale, p.vz[i] *= scale;
+    }
+    dem.initialise();
+    return dem;
+}
+
+// Θ = Σ|c|²/(3N) with c the velocity about the mean flow (equal masses); also Σ m c⊗c.
+double peculiar_theta(const PeriodicDem& dem, double* kinetic = nullptr) {
+    const Particles& p = dem.particles();
+    double k[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double c[3] = {p.vx[i] - dem.mean_flow(p.z[i]), p.vy[i], p.vz[i]};
+        const double mass = 1.0 / p.inv_mass[i];
+        for (int r = 0; r < 3; ++r)
+            for (int s = 0; s < 3; ++s) k[3 * r + s] += mass * c[r] * c[s];
+    }
+    if (kinetic) std::copy(k, k + 9, kinetic);
+    const double mass = dem.species().mass();
+    return (k[0] + k[4] + k[8]) / (3.0 * mass * static_cast<double>(p.size()));
+}
+
+// Runs chunks of `chunk` steps until `collisions` contacts have begun in total.
+void run_until_collisions(PeriodicDem& dem, long collisions, long chunk, long max_steps) {
+    const long start = dem.counters().steps;
+    while (dem.counters().collisions < collisions) {
+        dem.run(chunk);
+        if (dem.counters().steps - start > max_steps)
+            throw SolverError(fmt::format("granular scene: fewer than {} collisions after {} steps; the box is too "
+                                          "dilute or too cold for the time step",
+                                          collisions, max_steps));
+    }
+}
+}  // namespace
+
+ContactCoefficients granular_contact(const GranularMaterial& m, bool elastic) {
+    ContactCoefficients c;
+    c.k_n = m.k_n;
+    c.m_eff = 0.5 * granular_species(m).mass();
+    c.eta_n = elastic ? 0.0 : damping_from_restitution(m.k_n, c.m_eff, m.e_n, m.contact_end);
+    c.t_c = collision_time(m.k_n, c.m_eff, c.eta_n, m.contact_end);
+    return c;
+}
+
+double granular_time_step(const GranularMaterial& m) { return m.dt_fraction * granular_contact(m).t_c; }
+
+double enskog_collision_frequency(double phi, double d, double theta) {
+    return 24.0 * phi * g0_cs(phi) * std::sqrt(theta / kPi) / d;
+}
+
+double haff_inverse_time(double phi, double d, double theta0, double e) {
+    return (1.0 - e * e) * enskog_collision_frequency(phi, d, theta0) / 6.0;
+}
+
+double bagnold_theta(double phi, double d, double rho, double e, double shear_rate) {
+    // Simple shear u_x = γ̇ z: tr D = 0, D:D = γ̇²/2.
+    return ktgf::AlgebraicTheta{}.theta(phi, g0_cs(phi), 0.0, 0.5 * shear_rate * shear_rate, rho, d, e);
+}
+
+double bagnold_shear_rate(double phi, double d, double rho, double e, double theta) {
+    return std::sqrt(theta / bagnold_theta(phi, d, rho, e, 1.0));
+}
+
+double kt_shear_theta(double phi, double d, double rho, double e, double shear_rate) {
+    const double g0 = g0_cs(phi);
+    // Both groups are independent of Θ: evaluate at Θ = 1.
+    const double mu_star = ktgf::ShearViscosityGidaspow{}.mu_s(phi, g0, 1.0, rho, d, e) / (rho * d);
+    const double gamma_star = ktgf::DissipationLun{}.gamma_s(phi, g0, 1.0, 0.0, rho, d, e) * d / rho;
+    return mu_star * shear_rate * shear_rate * d * d / gamma_star;
+}
+
+double kt_shear_rate(double phi, double d, double rho, double e, double theta) {
+    return std::sqrt(theta / kt_shear_theta(phi, d, rho, e, 1.0));
+}
+
+double binary_restitution(const GranularMaterial& m, double impact_speed) {
+    check_material(m);
+    const double d = m.diameter, L = 10.0 * d;
+    PeriodicDemSettings ps;
+    ps.box = {L, L, L};
+    ps.dt = granular_time_step(m);
+    ps.max_overlap_fraction = 0.5;
+    PeriodicDem dem(granular_species(m), granular_contact(m), m.contact_end, ps);
+    const double gap = 0.01 * d;
+    dem.add(0.5 * L - 0.5 * (d + gap), 0.5 * L, 0.5 * L, 0.5 * impact_speed, 0, 0);
+    dem.add(0.5 * L + 0.5 * (d + gap), 0.5 * L, 0.5 * L, -0.5 * impact_speed, 0, 0);
+    dem.initialise();
+    const long limit = static_cast<long>(20.0 * granular_contact(m).t_c / ps.dt) + 10;
+    bool touched = false;
+    for (long s = 0; s < limit; ++s) {
+        dem.step();
+        const Particles& p = dem.particles();
+        const double r = std::fabs(p.x[1] - p.x[0]);
+        if (r < d) touched = true;
+        if (touched && r >= d && dem.elastic_energy() == 0.0) return (p.vx[1] - p.vx[0]) / impact_speed;
+    }
+    throw SolverError("binary_restitution: the collision did not end within 20 t_c");
+}
+
+BlockStats block_average(const std::vector<double>& x, int blocks) {
+    BlockStats b;
+    const std::size_t n = x.size();
+    if (blocks < 2 || n < static_cast<std::size_t>(2 * blocks))
+        throw InputError(fmt::format("block average: {} samples are too few for {} blocks", n, blocks));
+    const std::size_t per = n / blocks;
+    std::vector<double> means(blocks, 0.0);
+    for (int k = 0; k < blocks; ++k) {
+        for (std::size_t i = 0; i < per; ++i) means[k] += x[k * per + i];
+        means[k] /= static_cast<double>(per);
+    }
+    double mean = 0.0;
+    for (double v : means) mean += v;
+    mean /= blocks;
+    double var_b = 0.0;
+    for (double v : means) var_b += (v - mean) * (v - mean);
+    var_b /= (blocks - 1);
+    double all = 0.0, var = 0.0;
+    for (std::size_t i = 0; i < per * blocks; ++i) all += x[i];
+    all /= static_cast<double>(per * blocks);
+    for (std::size_t i = 0; i < per * blocks; ++i) var += (x[i] - all) * (x[i] - all);
+    var /= static_cast<double>(per * blocks - 1);
+    b.mean = mean;
+    b.sigma = std::sqrt(var_b / blocks);
+    b.n_eff = b.sigma > 0.0 ? var / (b.sigma * b.sigma) : static_cast<double>(n);
+    b.blocks = blocks;
+    return b;
+}
+
+CoolingResult run_cooling(const GranularMaterial& m, const CoolingSettings& s) {
+    if (!(s.theta0 > 0.0) || !(s.duration > 0.0) || s.samples < 4)
+        throw InputError("cooling scene: theta0 and duration must be positive and samples >= 4");
+    PeriodicDem dem = make_scene(m, s.particles, s.solid_fraction, 0.0, s.theta0, s.seed);
+    const double dt = dem.dt(), n = s.particles;
+    // Elastic thermalisation: the lattice start relaxes to a fluid pair structure.
+    dem.set_contact(granular_contact(m, true));
+    const double omega0 = enskog_collision_frequency(s.solid_fraction, m.diameter, s.theta0);
+    const long chunk = std::max(1L, static_cast<long>(0.1 / (omega0 * dt)));
+    run_until_collisions(dem, static_cast<long>(0.5 * s.warmup_collisions * n), chunk,
+                         static_cast<long>(1000.0 * chunk * std::max(1.0, s.warmup_collisions)));
+    dem.set_contact(granular_contact(m));
+    Particles& p = dem.particles();
+    const double scale = std::sqrt(s.theta0 / peculiar_theta(dem));
+    for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] *= scale, p.vy[i] *= scale, p.vz[i] *= scale;
+
+    CoolingResult r;
+    r.solid_fraction = s.solid_fraction;
+    r.box = dem.settings().box[0];
+    r.particles = s.particles;
+    const double t_end = s.duration / haff_inverse_time(s.solid_fraction, m.diameter, s.theta0, m.e_n);
+    const long per = std::max(1L, static_cast<long>(std::ceil(t_end / dt / s.samples)));
+    const double t0 = dem.time();
+    r.t.push_back(0.0);
+    r.theta.push_back(peculiar_theta(dem));
+    r.theta0 = r.theta.front();
+    long c_prev = dem.counters().collisions;
+    double d_prev = dem.counters().dissipated;
+    dem.reset_overlap_record();
+    for (int k = 0; k < s.samples; ++k) {
+        dem.run(per);
+        const double th = peculiar_theta(dem), span = per * dt;
+        r.t.push_back(dem.time() - t0);
+        r.theta.push_back(th);
+        r.omega.push_back(2.0 * static_cast<double>(dem.counters().collisions - c_prev) / (n * span));
+        r.gamma.push_back((dem.counters().dissipated - d_prev) / (dem.volume() * span));
+        r.theta_mid.push_back(0.5 * (th + r.theta[r.theta.size() - 2]));
+        c_prev = dem.counters().collisions;
+        d_prev = dem.counters().dissipated;
+    }
+    r.collisions = dem.counters().collisions;
+    r.steps = dem.counters().steps;
+    r.max_overlap = dem.counters().max_overlap_fraction;
+    spdlog::debug("cooling phi = {}: {} particles, box {:.4g} m, {} steps, {} collisions, max overlap {:.3f}%",
+                  s.solid_fraction, s.particles, r.box, r.steps, r.collisions, 100.0 * r.max_overlap);
+    return r;
+}
+
+ShearResult run_shear(const GranularMaterial& m, const ShearSettings& s) {
+    if (!(s.theta_target > 0.0) || s.shear_rate < 0.0 || s.blocks < 2)
+        throw InputError("shear scene: theta_target must be positive, shear_rate >= 0 and blocks >= 2");
+    const double phi = s.solid_fraction, d = m.diameter;
+    const double rate = s.shear_rate > 0.0 ? s.shear_rate : kt_shear_rate(phi, d, m.density, m.e_n, s.theta_target);
+    const double theta_start = kt_shear_theta(phi, d, m.density, m.e_n, rate);
+    PeriodicDem dem = make_scene(m, s.particles, phi, rate, theta_start, s.seed);
+    const double dt = dem.dt(), n = s.particles, V = dem.volume();
+    const long per = std::max(1L, static_cast<long>(0.2 / (enskog_collision_frequency(phi, d, theta_start) * dt)));
+    run_until_collisions(dem, static_cast<long>(0.5 * s.warmup_collisions * n), per, 100000 * per);
+
+    std::vector<double> theta, pk, pc, sxz, diss, omega;
+    const long target = dem.counters().collisions + static_cast<long>(0.5 * s.average_collisions * n);
+    dem.reset_overlap_record();
+    while (dem.counters().collisions < target || theta.size() < static_cast<std::size_t>(4 * s.blocks)) {
+        const long c0 = dem.counters().collisions;
+        const double d0 = dem.counters().dissipated;
+        double w[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+        for (long k = 0; k < per; ++k) {
+            dem.step();
+            for (int c = 0; c < 9; ++c) w[c] += dem.contact_virial()[c];
+        }
+        for (double& v : w) v /= static_cast<double>(per) * V;
+        double kin[9];
+        theta.push_back(peculiar_theta(dem, kin));
+        for (double& v : kin) v /= V;
+        pk.push_back((kin[0] + kin[4] + kin[8]) / 3.0);
+        pc.push_back((w[0] + w[4] + w[8]) / 3.0);
+        // σ_xz symmetrised: kinetic and virial parts.
+        sxz.push_back(0.5 * (kin[2] + kin[6]) + 0.5 * (w[2] + w[6]));
+        diss.push_back((dem.counters().dissipated - d0) / (V * per * dt));
+        omega.push_back(2.0 * static_cast<double>(dem.counters().collisions - c0) / (n * per * dt));
+    }
+    ShearResult r;
+    r.solid_fraction = phi;
+    r.shear_rate = rate;
+    r.box = dem.settings().box;
+    r.theta = block_average(theta, s.blocks);
+    r.pressure_kinetic = block_average(pk, s.blocks);
+    r.pressure_contact = block_average(pc, s.blocks);
+    std::vector<double> p(pk.size()), mu(pk.size()), work(pk.size());
+    for (std::size_t i = 0; i < pk.size(); ++i) {
+        p[i] = pk[i] + pc[i];
+        mu[i] = -sxz[i] / rate;
+        work[i] = -sxz[i] * rate;
+    }
+    r.pressure = block_average(p, s.blocks);
+    r.sigma_xz = block_average(sxz, s.blocks);
+    r.viscosity = block_average(mu, s.blocks);
+    r.shear_work = block_average(work, s.blocks);
+    r.dissipation = block_average(diss, s.blocks);
+    r.collision_frequency = block_average(omega, s.blocks);
+    r.theta_bagnold = bagnold_theta(phi, d, m.density, m.e_n, rate);
+    r.theta_kt = theta_start;
+    r.steps = dem.counters().steps;
+    r.max_overlap = dem.counters().max_overlap_fraction;
+    spdlog::debug("shear phi = {}: gamma_dot = {:.4g} 1/s, Theta = {:.4g} (Bagnold {:.4g}, KT {:.4g}), {} steps",
+                  phi, rate, r.theta.mean, r.theta_bagnold, theta_start, r.steps);
+    return r;
+}
+
+}  // namespace mlf::dpm
