@@ -1,0 +1,221 @@
+#include "fitting/ktgf_fit.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include "closures/ktgf/dissipation_lun.hpp"
+#include "closures/ktgf/g0_carnahan_starling.hpp"
+#include "closures/ktgf/shear_viscosity_gidaspow.hpp"
+#include "core/errors.hpp"
+
+namespace mlf::fitting {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kSqrtPi = 1.7724538509055160273;
+
+double g0(double phi) { return ktgf::CarnahanStarling{}.g0(phi); }
+
+// Haff's law, relative residual; A = 4 ε_s g₀/(d√π) so that 1/τ = A(1−e²)√Θ₀.
+struct HaffResidual {
+    double t, theta, A;
+    template <class T>
+    bool operator()(const T* e, const T* theta0, T* r) const {
+        using std::sqrt;
+        const T s = 1.0 + A * (1.0 - e[0] * e[0]) * sqrt(theta0[0]) * t;
+        r[0] = (theta0[0] / (s * s) - theta) / theta;
+        return true;
+    }
+};
+
+struct ScaleResidual {
+    double standard, value, scale;
+    template <class T>
+    bool operator()(const T* c, T* r) const {
+        r[0] = (c[0] * standard - value) / scale;
+        return true;
+    }
+};
+
+ceres::Solver::Summary solve(ceres::Problem& problem) {
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = 200;
+    options.function_tolerance = 1e-12;
+    options.gradient_tolerance = 1e-12;
+    options.parameter_tolerance = 1e-12;
+    options.logging_type = ceres::SILENT;
+    options.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    if (summary.termination_type != ceres::CONVERGENCE)
+        throw SolverError(fmt::format("ktgf fit did not converge ({}); check the data or the initial values",
+                                      summary.message));
+    return summary;
+}
+
+// (JᵀJ)⁻¹ by DENSE_SVD over `blocks` (each of size 1), scaled by `scale`; correlations and the
+// strong-correlation warnings. Returns false when the Jacobian is rank-deficient.
+bool covariance(ceres::Problem& problem, const std::vector<double*>& blocks, double scale,
+                const std::vector<std::string>& names, Eigen::MatrixXd& cov, Eigen::MatrixXd& corr,
+                std::vector<std::string>& warnings) {
+    ceres::Covariance::Options opt;
+    opt.algorithm_type = ceres::DENSE_SVD;
+    opt.min_reciprocal_condition_number = 1e-14;
+    opt.num_threads = 1;
+    ceres::Covariance c(opt);
+    const int n = static_cast<int>(blocks.size());
+    cov = Eigen::MatrixXd::Constant(n, n, kNaN);
+    corr = Eigen::MatrixXd::Constant(n, n, kNaN);
+    std::vector<std::pair<const double*, const double*>> pairs;
+    for (int i = 0; i < n; ++i)
+        for (int j = i; j < n; ++j) pairs.emplace_back(blocks[i], blocks[j]);
+    if (!c.Compute(pairs, &problem)) {
+        warnings.push_back("covariance unavailable: the Jacobian is rank-deficient; add data that constrains "
+                           "every parameter");
+        return false;
+    }
+    for (int i = 0; i < n; ++i)
+        for (int j = i; j < n; ++j) {
+            double v = 0;
+            c.GetCovarianceBlock(blocks[i], blocks[j], &v);
+            cov(i, j) = cov(j, i) = scale * v;
+        }
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) corr(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (std::abs(corr(i, j)) > 0.95)
+                warnings.push_back(fmt::format("parameters {} and {} are strongly correlated (corr = {:.3f}): add "
+                                               "curves over a longer time or fix one of them",
+                                               names[i], names[j], corr(i, j)));
+    return true;
+}
+}  // namespace
+
+double pressure_group_standard(double phi, double e) { return 1.0 + 2.0 * (1.0 + e) * phi * g0(phi); }
+
+double viscosity_group_standard(double phi, double e) {
+    // μ_s ∝ ρ_s d √Θ: evaluate at ρ_s = d = Θ = 1.
+    return ktgf::ShearViscosityGidaspow{}.mu_s(phi, g0(phi), 1.0, 1.0, 1.0, e);
+}
+
+double dissipation_group_standard(double phi, double e) {
+    return 12.0 * (1.0 - e * e) * phi * phi * g0(phi) / kSqrtPi;
+}
+
+RestitutionFitResult fit_restitution(const std::vector<CoolingCurve>& curves, double e_initial) {
+    if (curves.empty()) throw InputError("restitution fit: no cooling curve given");
+    if (!(e_initial > 0.0) || !(e_initial < 1.0))
+        throw InputError(fmt::format("restitution fit: initial e = {} must lie in (0, 1)", e_initial));
+    RestitutionFitResult r;
+    double e = e_initial;
+    std::vector<double> th0(curves.size());
+    ceres::Problem problem;
+    r.names.push_back("e");
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+        const CoolingCurve& c = curves[k];
+        if (c.t.size() != c.theta.size() || c.t.size() < 3 || !(c.diameter > 0.0) || !(c.solid_fraction > 0.0))
+            throw InputError(fmt::format("restitution fit: cooling curve {} needs >= 3 (t, Theta) points, a diameter "
+                                         "and a solid fraction",
+                                         k));
+        th0[k] = c.theta.front();
+        const double A = 4.0 * c.solid_fraction * g0(c.solid_fraction) / (c.diameter * kSqrtPi);
+        for (std::size_t i = 0; i < c.t.size(); ++i) {
+            if (!(c.theta[i] > 0.0)) throw InputError(fmt::format("restitution fit: curve {} has Theta <= 0", k));
+            problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HaffResidual, 1, 1, 1>(
+                                         new HaffResidual{c.t[i], c.theta[i], A}),
+                                     nullptr, &e, &th0[k]);
+        }
+        problem.SetParameterLowerBound(&th0[k], 0, 1e-3 * th0[k]);
+        r.names.push_back(fmt::format("theta0_{}", k + 1));
+        r.n_points += static_cast<int>(c.t.size());
+    }
+    problem.SetParameterLowerBound(&e, 0, 0.0);
+    problem.SetParameterUpperBound(&e, 0, 1.0);
+    const ceres::Solver::Summary summary = solve(problem);
+    r.iterations = static_cast<int>(summary.iterations.size());
+    r.cost = summary.final_cost;
+    r.n_free = 1 + static_cast<int>(curves.size());
+    if (r.n_points <= r.n_free) throw InputError("restitution fit: fewer points than parameters");
+    r.reduced_chi2 = 2.0 * r.cost / (r.n_points - r.n_free);
+    r.rms_rel_error = std::sqrt(2.0 * r.cost / r.n_points);
+    std::vector<double*> blocks{&e};
+    for (double& v : th0) blocks.push_back(&v);
+    // Relative residuals without σ: the residual variance 2·cost/(N−P) scales (JᵀJ)⁻¹.
+    r.covariance_ok = covariance(problem, blocks, r.reduced_chi2, r.names, r.covariance, r.correlation, r.warnings);
+    r.e = e;
+    r.e_se = r.covariance_ok ? std::sqrt(r.covariance(0, 0)) : kNaN;
+    r.theta0 = th0;
+    for (std::size_t k = 0; k < th0.size(); ++k)
+        r.theta0_se.push_back(r.covariance_ok ? std::sqrt(r.covariance(k + 1, k + 1)) : kNaN);
+    if (e <= 1e-6 || e >= 1.0 - 1e-9)
+        r.warnings.push_back(fmt::format("e = {} ended on its bound; the covariance ignores bounds", e));
+    return r;
+}
+
+PrefactorFitResult fit_prefactor(const std::string& group, const std::vector<GroupPoint>& points) {
+    if (points.empty()) throw InputError(fmt::format("prefactor fit of {}: no data point", group));
+    PrefactorFitResult r;
+    r.group = group;
+    r.n_points = static_cast<int>(points.size());
+    r.weighted = true;
+    for (const auto& p : points) r.weighted = r.weighted && p.sigma > 0.0;
+    double c = 1.0;
+    ceres::Problem problem;
+    for (const auto& p : points) {
+        if (!(p.standard > 0.0) || !std::isfinite(p.value))
+            throw InputError(fmt::format("prefactor fit of {}: bad point at solid fraction {}", group, p.solid_fraction));
+        const double scale = r.weighted ? p.sigma : std::fabs(p.value);
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<ScaleResidual, 1, 1>(new ScaleResidual{p.standard, p.value, scale}),
+            nullptr, &c);
+    }
+    const ceres::Solver::Summary summary = solve(problem);
+    r.iterations = static_cast<int>(summary.iterations.size());
+    r.cost = summary.final_cost;
+    r.c = c;
+    r.reduced_chi2 = r.n_points > 1 ? 2.0 * r.cost / (r.n_points - 1) : kNaN;
+    Eigen::MatrixXd cov, corr;
+    // With σ the covariance is used as is; without σ it is scaled by the residual variance.
+    const double scale = r.weighted ? 1.0 : r.reduced_chi2;
+    if (!r.weighted && r.n_points < 2) {
+        r.warnings.push_back(fmt::format("{}: one point without sigma gives no uncertainty", group));
+        r.c_se = kNaN;
+        return r;
+    }
+    r.covariance_ok = covariance(problem, {&c}, scale, {"c_" + group}, cov, corr, r.warnings);
+    r.c_se = r.covariance_ok ? std::sqrt(cov(0, 0)) : kNaN;
+    if (r.weighted && r.n_points > 1 && r.reduced_chi2 > 4.0)
+        r.warnings.push_back(fmt::format(
+            "{}: reduced chi2 = {:.2f}: a constant prefactor does not describe the trend with solid fraction "
+            "within the block-average errors",
+            group, r.reduced_chi2));
+    return r;
+}
+
+ktgf::KtgfClosureFile fitted_closure_file(const RestitutionFitResult& e_fit, const PrefactorFitResult& p_fit,
+                                          const PrefactorFitResult& mu_fit, const PrefactorFitResult& gamma_fit,
+                                          const std::string& source) {
+    ktgf::KtgfClosureFile f;  // default names: carnahan_starling, gidaspow, gidaspow, lun
+    f.coefficients.e = e_fit.e;
+    f.coefficients.c_p = p_fit.c;
+    f.coefficients.c_mu = mu_fit.c;
+    f.coefficients.c_gamma = gamma_fit.c;
+    auto num = [](double v) { return fmt::format("{:.6g}", v); };
+    f.meta["source"] = source;
+    f.meta["e_stderr"] = num(e_fit.e_se);
+    f.meta["e_reduced_chi2"] = num(e_fit.reduced_chi2);
+    f.meta["c_p_stderr"] = num(p_fit.c_se);
+    f.meta["c_mu_stderr"] = num(mu_fit.c_se);
+    f.meta["c_gamma_stderr"] = num(gamma_fit.c_se);
+    f.meta["c_p_reduced_chi2"] = num(p_fit.reduced_chi2);
+    f.meta["c_mu_reduced_chi2"] = num(mu_fit.reduced_chi2);
+    f.meta["c_gamma_reduced_chi2"] = num(gamma_fit.reduced_chi2);
+    return f;
+}
+
+}  // namespace mlf::fitting
