@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 
 namespace {
 
-struct Run {
+struct CmdResult {
     int status;
     std::string out;  // stdout
     std::string err;  // stderr
@@ -31,7 +32,7 @@ std::string slurp(const std::filesystem::path& p) {
     return ss.str();
 }
 
-Run mlf(const std::string& args) {
+CmdResult mlf(const std::string& args) {
     const char* exe = std::getenv("MLF_EXE");
     EXPECT_NE(exe, nullptr) << "MLF_EXE is not set (run through ctest)";
     const auto err = scratch("stderr.txt");
@@ -49,7 +50,7 @@ const std::string kTable = "cases/data/example_drag_table.csv";
 TEST(FitCli, JsonObjectAndLawFileUsedByName) {
     const auto law = scratch("law.toml");
     std::filesystem::remove(law);
-    const Run r = mlf("fit drag " + kTable + " --form bvk_like --out " + law.string() + " --json");
+    const CmdResult r = mlf("fit drag " + kTable + " --form bvk_like --out " + law.string() + " --json");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     for (const char* key : {"form", "parameters", "stderr", "rms_rel_error", "max_rel_error", "cv_rms_rel_error",
@@ -63,17 +64,17 @@ TEST(FitCli, JsonObjectAndLawFileUsedByName) {
     EXPECT_LT(std::abs(a - 10.0), 3 * sa);
     EXPECT_NEAR(j["rms_rel_error"].get<double>(), 0.03, 0.012);
     ASSERT_TRUE(std::filesystem::exists(law));
-    const Run e = mlf("drag eval fitted:" + law.string() + " --phi 0.3 --re 10 --json");
+    const CmdResult e = mlf("drag eval fitted:" + law.string() + " --phi 0.3 --re 10 --json");
     ASSERT_EQ(e.status, 0) << e.err;
     const auto ej = nlohmann::json::parse(e.out);
     EXPECT_FALSE(ej["extrapolated"].get<bool>());
     EXPECT_NEAR(ej["F_d"].get<double>(), 8.28, 0.3);  // BVK: 8.28 at (0.3, 10), REFERENCE.md §2.12
-    const Run x = mlf("drag eval fitted:" + law.string() + " --phi 0.65 --re 10 --json");
+    const CmdResult x = mlf("drag eval fitted:" + law.string() + " --phi 0.65 --re 10 --json");
     EXPECT_TRUE(nlohmann::json::parse(x.out)["extrapolated"].get<bool>());
 }
 
 TEST(FitCli, ExpressionFitFromTheIssue) {
-    const Run r = mlf("fit drag " + kTable +
+    const CmdResult r = mlf("fit drag " + kTable +
                       " --expr \"a*10*phi/(1-phi)^2 + b*(1-phi)^2*(1+1.5*sqrt(phi))\" --param a=1 --param b=1:0:10 --json");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
@@ -84,7 +85,7 @@ TEST(FitCli, ExpressionFitFromTheIssue) {
 void expect_bad_input(const std::string& args, const std::string& fragment) {
     const auto law = scratch("bad_law.toml");
     std::filesystem::remove(law);
-    const Run r = mlf(args + " --out " + law.string());
+    const CmdResult r = mlf(args + " --out " + law.string());
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(fragment), std::string::npos) << args << "\nstderr: " << r.err;
     EXPECT_FALSE(std::filesystem::exists(law)) << "partial output for: " << args;
@@ -102,23 +103,23 @@ TEST(FitCli, BadInputsExitWithStatus2) {
     expect_bad_input("fit drag " + kTable + " --form bvk_lik", "bvk_like");
     expect_bad_input("fit drag " + kTable + " --form bvk_like --target F_x", "F_x");
     expect_bad_input("fit drag /nonexistent.csv --form bvk_like", "does not exist");
-    const Run e = mlf("drag eval fitted:/nonexistent/law.toml --phi 0.3 --re 1");
+    const CmdResult e = mlf("drag eval fitted:/nonexistent/law.toml --phi 0.3 --re 1");
     EXPECT_EQ(e.status, 2);
 }
 
 TEST(FitCli, CasesRunAndCompareWithData) {
     const auto dir = scratch("fit_case");
     std::filesystem::remove_all(dir);
-    const Run c = mlf("check cases/fit_example.toml");
+    const CmdResult c = mlf("check cases/fit_example.toml");
     ASSERT_EQ(c.status, 0) << c.err;
-    const Run r = mlf("run cases/fit_example.toml --out " + dir.string());
+    const CmdResult r = mlf("run cases/fit_example.toml --out " + dir.string());
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* f : {"drag_law.toml", "fit_report.json", "fit_parameters.md", "fit_residuals.csv"})
         EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
     // Compare against the data, the fitted law of that run among the laws (tables only).
     const auto cmp = scratch("compare");
     std::filesystem::remove_all(cmp);
-    const Run k = mlf("drag compare --data " + kTable + " --laws bvk,tenneti,fitted:" + (dir / "drag_law.toml").string() +
+    const CmdResult k = mlf("drag compare --data " + kTable + " --laws bvk,tenneti,fitted:" + (dir / "drag_law.toml").string() +
                       " --no-plots --out " + cmp.string());
     ASSERT_EQ(k.status, 0) << k.err;
     std::ifstream in(cmp / "deviation_summary.csv");

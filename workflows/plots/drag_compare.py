@@ -1,9 +1,15 @@
-"""Charts of the drag-law comparison written by `mlf drag compare` (usage: drag_compare.py RUN_DIR).
+"""Charts of the drag-law comparison written by `mlf drag compare` (usage: drag_compare.py RUN_DIR [BENCH_JSON]).
 
-Reads RUN_DIR/drag_vs_phi.csv and RUN_DIR/drag_vs_re.csv; writes RUN_DIR/plots/*.png and prints
-each path. Faint parts of a curve lie outside the law's declared validity range.
+Reads RUN_DIR/drag_vs_phi.csv and RUN_DIR/drag_vs_re.csv; with data (RUN_DIR/drag_data.csv,
+deviation_points.csv, deviation_summary.csv) it adds the data with error bars to the curves and
+draws the map of each law's relative deviation over (phi, Re); with BENCH_JSON (Google Benchmark
+output of bench_drag_laws) it draws the cost of one evaluation against the RMS deviation.
+Writes RUN_DIR/plots/*.png and prints each path. Faint parts of a curve lie outside the law's
+declared validity range (for a fitted law: outside the fitted data).
 """
 import csv
+import json
+import math
 import os
 import sys
 from collections import OrderedDict
@@ -38,12 +44,105 @@ def plot_curve(ax, xs, ys, extrap, label, style):
     ax.plot(xs, outside, color=style["color"], linestyle=style["linestyle"], linewidth=1.0, alpha=0.35)
 
 
-def main(run_dir):
+def read_data(run_dir):
+    path = os.path.join(run_dir, "drag_data.csv")
+    return read(path) if os.path.exists(path) else []
+
+
+def plot_data(ax, rows, x_key, y_of, err_of):
+    """The data points with their 1-sigma error bars (none when the table has no sigma)."""
+    if not rows:
+        return
+    xs = [float(r[x_key]) for r in rows]
+    ys = [y_of(r) for r in rows]
+    errs = [err_of(r) for r in rows]
+    ax.errorbar(xs, ys, yerr=errs if any(e > 0 for e in errs) else None, fmt="o", color="black", markersize=4,
+                capsize=2.5, elinewidth=1.0, label="data (1σ)", zorder=5)
+
+
+def same(a, b):
+    return a != "nan" and b != "nan" and abs(float(a) - float(b)) <= 1e-9 * max(1.0, abs(float(b)))
+
+
+def deviation_maps(run_dir, plots):
+    points = read(os.path.join(run_dir, "deviation_points.csv"))
+    summary = {r["law"]: r for r in read(os.path.join(run_dir, "deviation_summary.csv"))}
+    laws = list(OrderedDict.fromkeys(r["law"] for r in points))
+    ncol = min(4, len(laws))
+    nrow = int(math.ceil(len(laws) / ncol))
+    fig = plt.figure(figsize=(3.4 * ncol + 0.8, 3.0 * nrow + 0.6))
+    # A grid with a narrow last column for the colour bar, so tight_layout keeps them apart.
+    gs = fig.add_gridspec(nrow, ncol + 1, width_ratios=[1.0] * ncol + [0.06])
+    axes = [[fig.add_subplot(gs[i, j]) for j in range(ncol)] for i in range(nrow)]
+    import numpy as np  # noqa: E402 (matplotlib brings numpy)
+    axes = np.array(axes)
+    cax = fig.add_subplot(gs[:, ncol])
+    lim = 0.5  # colour scale clipped at ±50 %
+    sc = None
+    for ax, law in zip(axes.flat, laws):
+        rows = [r for r in points if r["law"] == law]
+        dev = [max(-lim, min(lim, float(r["rel_deviation"]))) for r in rows]
+        sc = ax.scatter([float(r["phi"]) for r in rows], [float(r["re"]) for r in rows], c=dev, cmap="RdBu_r",
+                        vmin=-lim, vmax=lim, s=70, edgecolors="0.3", linewidths=0.4)
+        ex = [r for r in rows if r["extrapolated"] == "1"]
+        if ex:
+            ax.scatter([float(r["phi"]) for r in ex], [float(r["re"]) for r in ex], marker="x", color="black", s=22,
+                       linewidths=0.9)
+        ax.set_yscale("log")
+        s = summary[law]
+        ax.set_title(f"{law}\nRMS {100 * float(s['rms_rel_deviation']):.1f} %, max {100 * float(s['max_rel_deviation']):.1f} %",
+                     fontsize=9)
+    for ax in axes.flat[len(laws):]:
+        ax.axis("off")
+    for ax in axes[-1]:
+        ax.set_xlabel(r"$\phi$ [-]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("Re [-]")
+    fig.suptitle(r"Relative deviation $(F_{law} - F_{data})/F_{data}$ at the data points "
+                 "(colour clipped at ±50 %; × outside the law's validity range)", fontsize=10)
+    cax.grid(False)
+    fig.colorbar(sc, cax=cax, label="relative deviation [-]")
+    mlfplot.save(fig, os.path.join(plots, "deviation_map.png"))
+
+
+def speed_accuracy(run_dir, plots, bench_json):
+    """Cost of one F_d evaluation (CPU time, Google Benchmark) against RMS deviation from the data."""
+    with open(bench_json) as f:
+        bench = json.load(f)
+    cost = {}
+    for b in bench.get("benchmarks", []):
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        name = b.get("run_name", b["name"]).split("/", 1)[-1]
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+        cost[name] = b["cpu_time"] * scale
+    summary = read(os.path.join(run_dir, "deviation_summary.csv"))
+    fig, ax = plt.subplots()
+    shown = 0
+    for i, r in enumerate(summary):
+        key = r["bench_key"]
+        if key not in cost:
+            continue
+        x, y = cost[key], 100 * float(r["rms_rel_deviation"])
+        ax.scatter([x], [y], color=mlfplot.style_for(i)["color"], s=45, zorder=3, edgecolors="0.2", linewidths=0.5)
+        ax.annotate(r["law"], (x, y), textcoords="offset points", xytext=(5, 4), fontsize=8)
+        shown += 1
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("CPU time of one F_d evaluation [ns] (bench_drag_laws, median)")
+    ax.set_ylabel("RMS relative deviation from the data [%]")
+    ax.set_title(f"Speed against accuracy of the drag laws ({shown} laws)")
+    mlfplot.save(fig, os.path.join(plots, "speed_accuracy.png"))
+
+
+def main(run_dir, bench_json=None):
     by_phi = read(os.path.join(run_dir, "drag_vs_phi.csv"))
     by_re = read(os.path.join(run_dir, "drag_vs_re.csv"))
     plots = os.path.join(run_dir, "plots")
     laws = list(OrderedDict.fromkeys(r["law"] for r in by_phi))
     styles = {law: mlfplot.style_for(i) for i, law in enumerate(laws)}
+    data = read_data(run_dir)
+    eps2 = lambda r: (1 - float(r["phi"])) ** 2  # noqa: E731
 
     # The seed paper's Fig. 2 form: F_d (1-phi)^2 against phi at Re = 1.
     fig, ax = plt.subplots()
@@ -54,6 +153,8 @@ def main(run_dir):
         plot_curve(ax, phi, [float(r["F_d_eps2"]) for r in rows], [r["extrapolated"] == "1" for r in rows], law,
                    styles[law])
     ax.set_xlabel(r"solid fraction $\phi$ [-]")
+    plot_data(ax, [r for r in data if same(r["re_group"], "1")], "phi", lambda r: float(r["F_d"]) * eps2(r),
+              lambda r: float(r["sigma_F_d"]) * eps2(r))
     ax.set_ylabel(r"$F_d\,(1-\phi)^2$ [-]")
     ax.set_title(r"Normalised drag times porosity squared, Re = 1 (seed paper Fig. 2 form)")
     ax.legend(ncol=2, title="faint: outside the law's validity range", title_fontsize=7)
@@ -68,6 +169,8 @@ def main(run_dir):
             phi = [float(r["phi"]) for r in rows]
             plot_curve(ax, phi, [float(r["F_d"]) for r in rows], [r["extrapolated"] == "1" for r in rows], law,
                        styles[law])
+        plot_data(ax, [r for r in data if same(r["re_group"], re)], "phi", lambda r: float(r["F_d"]),
+                  lambda r: float(r["sigma_F_d"]))
         ax.set_yscale("log")
         ax.set_xlabel(r"solid fraction $\phi$ [-]")
         ax.set_ylabel(r"$F_d = f_d/(3\pi\mu d U_s)$ [-]")
@@ -77,14 +180,20 @@ def main(run_dir):
 
     # F_d against Re at fixed phi: one panel per phi.
     phis = list(OrderedDict.fromkeys(r["phi"] for r in by_re))
-    fig, axes = plt.subplots(1, len(phis), figsize=(4.2 * len(phis), 4.6), squeeze=False)
-    for ax, phi in zip(axes[0], phis):
+    ncol = min(3, len(phis))
+    nrow = int(math.ceil(len(phis) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.4 * ncol, 3.9 * nrow + 0.5), squeeze=False)
+    for ax in axes.flat[len(phis):]:
+        ax.axis("off")
+    for ax, phi in zip(axes.flat, phis):
         for (law, p_), rows in group(by_re, "law", "phi").items():
             if p_ != phi:
                 continue
             re = [float(r["re"]) for r in rows]
             plot_curve(ax, re, [float(r["F_d"]) for r in rows], [r["extrapolated"] == "1" for r in rows], law,
                        styles[law])
+        plot_data(ax, [r for r in data if same(r["phi_group"], phi)], "re", lambda r: float(r["F_d"]),
+                  lambda r: float(r["sigma_F_d"]))
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("Re = ρ d U_s / μ [-]")
@@ -94,6 +203,11 @@ def main(run_dir):
     fig.suptitle("Drag-only normalised force against Reynolds number")
     mlfplot.save(fig, os.path.join(plots, "drag_vs_re.png"))
 
+    if data:
+        deviation_maps(run_dir, plots)
+        if bench_json:
+            speed_accuracy(run_dir, plots, bench_json)
+
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)
