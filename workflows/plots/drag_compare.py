@@ -124,14 +124,21 @@ def speed_accuracy(run_dir, plots, bench_json):
         if key not in cost:
             continue
         x, y = cost[key], 100 * float(r["rms_rel_deviation"])
-        ax.scatter([x], [y], color=mlfplot.style_for(i)["color"], s=45, zorder=3, edgecolors="0.2", linewidths=0.5)
-        ax.annotate(r["law"], (x, y), textcoords="offset points", xytext=(5, 4), fontsize=8)
+        # Colour and marker per law, named in the legend (labels beside close points would overlap).
+        ax.scatter([x], [y], color=mlfplot.style_for(i)["color"], marker="osD^v<>ph*X"[i % 11], s=50, zorder=3,
+                   edgecolors="0.2", linewidths=0.5, label=f"{r['law']} ({x:.3g} ns, {y:.3g} %)")
         shown += 1
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("CPU time of one F_d evaluation [ns] (bench_drag_laws, median)")
     ax.set_ylabel("RMS relative deviation from the data [%]")
+    from matplotlib.ticker import LogLocator, ScalarFormatter  # noqa: E402
+    ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_major_formatter(ScalarFormatter())
     ax.set_title(f"Speed against accuracy of the drag laws ({shown} laws)")
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=7.5)
+    fig.set_size_inches(9.0, 4.8)
     mlfplot.save(fig, os.path.join(plots, "speed_accuracy.png"))
 
 
