@@ -1,0 +1,52 @@
+#pragma once
+// Working arrays of one tfm time step (internal to tfm/): ghost-padded copies of the state, the
+// closure fields at cell centres, and the per-face coefficients of the coupled momentum solve.
+// Each step is a sequence of named passes over these arrays (tfm_solver.cpp lists them).
+#include <vector>
+
+#include "closures/drag_law.hpp"
+#include "tfm/padded_field.hpp"
+#include "tfm/tfm_settings.hpp"
+#include "tfm/tfm_state.hpp"
+
+namespace mlf::tfm::detail {
+
+struct Phase {
+    Padded ux, uz;  // velocity with ghosts: x faces (nx+1, nz), z faces (nx, nz+1)
+};
+
+struct FaceCoefficients {
+    // Indexed by the grid's face index of the axis; u = a − b ∂p/∂n after the coupled solve.
+    std::vector<double> beta, eps_f, eps_t, a_g, b_g, a_s, b_s, A_s;
+    void resize(std::size_t n) {
+        for (auto* v : {&beta, &eps_f, &eps_t, &a_g, &b_g, &a_s, &b_s, &A_s}) v->assign(n, 0.0);
+    }
+};
+
+struct StepWork {
+    int nx = 0, nz = 0;
+    double dx = 0, dz = 0;
+    Padded eps, theta;                          // ε_s^n, Θ^n with mirrored ghosts
+    Phase gas, solids;                          // old velocities with boundary ghosts
+    Padded g0, p_kin, dp_kin, P, dP;            // g₀; kinetic p_s and ∂/∂ε; total (with friction) P, P′
+    Padded mu_kin, mu_s, lambda_s, kappa, gamma_coef, mu_gas;  // viscosities, conductivity, γ/Θ
+    Padded dxx, dzz, dxz;                       // solids strain rate at cell centres
+    FaceCoefficients fx, fz;                    // x faces and z faces
+    std::vector<double> inflow;                 // superficial gas inflow per z_min face [m/s]
+    std::vector<double> solids_flux_x, solids_flux_z;  // final ε̃_s u_s per face (for the Θ transport)
+    void resize(const grid::StaggeredGrid& g);
+};
+
+// Passes of a step (each in its own translation unit, each a readable unit on its own).
+void fill_padded(const TfmSettings& s, const TfmState& st, double t, StepWork& w);
+void compute_strain_rate(StepWork& w);
+void compute_closures(const TfmSettings& s, StepWork& w);
+void compute_drag(const TfmSettings& s, const DragLaw& law, StepWork& w);
+void momentum_predictor(const TfmSettings& s, double dt, StepWork& w);
+// TVD face fractions ε̃_s upwinded by the sign of `u_s`; returns how many faces changed.
+int update_face_fractions(const TfmSettings& s, const grid::FaceField& u_s, StepWork& w);
+// Evaluates total solids pressure P and P′ for the cell values `eps` at the frozen Θ^n.
+void solids_pressure(const TfmSettings& s, const std::vector<double>& eps, const StepWork& w,
+                     std::vector<double>& P, std::vector<double>& dP);
+
+}  // namespace mlf::tfm::detail
