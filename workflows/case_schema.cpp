@@ -5,6 +5,9 @@
 #ifdef MLF_HAVE_FITTING
 #include "fitting/fit_stage.hpp"
 #endif
+#ifdef MLF_HAVE_TFM
+#include "tfm/tfm_scene.hpp"
+#endif
 
 namespace mlf {
 
@@ -21,6 +24,9 @@ const CaseSchema& case_schema() {
         add_output_schema(s);
 #ifdef MLF_HAVE_FITTING
         fitting::add_fit_schema(s);
+#endif
+#ifdef MLF_HAVE_TFM
+        tfm::add_tfm_schema(s);
 #endif
         add_compare_schema(s);
         add_workflow_schema(s);

@@ -1,6 +1,9 @@
 #include "workflows/stages.hpp"
 
 #include "workflows/drag_compare.hpp"
+#ifdef MLF_HAVE_TFM
+#include "tfm/tfm_scene.hpp"
+#endif
 #ifdef MLF_HAVE_FITTING
 #include "fitting/fit_stage.hpp"
 #endif
@@ -14,6 +17,12 @@ std::vector<Stage> register_builtin_stages() {
     stages.push_back({"fit", "Ceres fit of a drag law to a drag table",
                       [](const Case& c, Manifest& m, const RunOptions&) {
                           fitting::run_fit_stage(fitting::fit_settings_from_case(c.root.table("fit")), m);
+                      }});
+#endif
+#ifdef MLF_HAVE_TFM
+    stages.push_back({"tfm", "two-fluid model with KTGF: a pseudo-2D bed scene (fields, bubble series)",
+                      [](const Case& c, Manifest& m, const RunOptions& o) {
+                          tfm::run_tfm_scene(tfm::tfm_scene_from_case(c.root.table("tfm")), o.stage_output("tfm"), m);
                       }});
 #endif
     stages.push_back({"compare", "drag-law comparison: tables and charts",

@@ -1,0 +1,185 @@
+#include "tfm/tfm_scene.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "closures/ktgf/closure_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/xdmf.hpp"
+#include "tfm/bubble.hpp"
+
+namespace mlf::tfm {
+
+void add_tfm_schema(CaseSchema& schema) {
+    TableSpec& t = schema.table("tfm", "two-fluid model with KTGF: a pseudo-2D (x-z) bed");
+    t.key("width", ValueType::Real, "bed width (x)").units("m").default_value(0.15).min(0.0, false);
+    t.key("height", ValueType::Real, "domain height (z)").units("m").default_value(0.45).min(0.0, false);
+    t.key("depth", ValueType::Real, "bed depth (y), one cell").units("m").default_value(0.015).min(0.0, false);
+    t.key("nx", ValueType::Integer, "cells along x").default_value(std::int64_t{15}).min(2).max(4000);
+    t.key("nz", ValueType::Integer, "cells along z").default_value(std::int64_t{45}).min(3).max(4000);
+    t.key("rho_g", ValueType::Real, "gas density").units("kg/m^3").default_value(1.2).min(0.0, false);
+    t.key("mu_g", ValueType::Real, "gas viscosity").units("Pa s").default_value(1.8e-5).min(0.0, false);
+    t.key("rho_s", ValueType::Real, "particle density").units("kg/m^3").default_value(2526.0).min(0.0, false);
+    t.key("d", ValueType::Real, "particle diameter").units("m").default_value(2.5e-3).min(0.0, false);
+    t.key("drag", ValueType::String, "drag law (mlf drag list)").default_value(std::string("koch_hill"));
+    t.key("bed_height", ValueType::Real, "initial bed height").units("m").default_value(0.15).min(0.0, false);
+    t.key("eps_bed", ValueType::Real, "initial solids fraction of the bed").default_value(0.58).min(0.0, false).max(0.64);
+    t.key("background_velocity", ValueType::Real, "superficial gas velocity through the distributor").units("m/s").default_value(0.0).min(0.0);
+    t.key("gas_wall", ValueType::String, "side walls for the gas").default_value(std::string("no_slip")).choices({"no_slip", "free_slip"});
+    t.key("solids_wall", ValueType::String, "side walls for the solids").default_value(std::string("johnson_jackson")).choices({"no_slip", "free_slip", "johnson_jackson"});
+    t.key("specularity", ValueType::Real, "Johnson-Jackson specularity coefficient").default_value(0.5).min(0.0).max(1.0);
+    t.key("wall_restitution", ValueType::Real, "Johnson-Jackson wall restitution").default_value(0.9).min(0.0).max(1.0);
+    t.key("theta", ValueType::String, "granular temperature model").default_value(std::string("pde")).choices({"pde", "algebraic"});
+    t.key("closures", ValueType::String, "KTGF closure file from the fitting module (replaces [tfm.ktgf])");
+    t.key("convection", ValueType::String, "convection scheme").default_value(std::string("van_leer")).choices({"upwind", "van_leer", "superbee", "minmod"});
+    t.key("cfl", ValueType::Real, "Courant number limit").default_value(0.3).min(0.0, false).max(1.0);
+    t.key("dt_max", ValueType::Real, "largest time step").units("s").default_value(5e-4).min(0.0, false);
+    t.key("implicit_drag", ValueType::Boolean, "coupled implicit drag (false: explicit)").default_value(true);
+    t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.2).min(0.0, false);
+    t.key("output_interval", ValueType::Real, "time between samples and field steps").units("s").default_value(0.01).min(0.0, false);
+    t.key("fields", ValueType::Boolean, "write fields.h5/.xmf").default_value(true);
+    TableSpec& k = t.table("ktgf", "KTGF closure set (mlf tfm closures)");
+    k.key("rdf", ValueType::String, "radial distribution function").default_value(std::string("carnahan_starling"));
+    k.key("viscosity", ValueType::String, "shear viscosity").default_value(std::string("gidaspow"));
+    k.key("conductivity", ValueType::String, "granular conductivity").default_value(std::string("gidaspow"));
+    k.key("dissipation", ValueType::String, "collisional dissipation").default_value(std::string("lun"));
+    k.key("friction", ValueType::String, "frictional stress").default_value(std::string("schaeffer"));
+    k.key("e", ValueType::Real, "restitution coefficient").default_value(0.9).min(0.0, false).max(1.0);
+    k.key("slip_production", ValueType::Boolean, "Koch-Sangani slip production").default_value(false);
+    TableSpec& j = t.table_list("jets", "jets in the distributor (x centre, width, superficial velocity, start, duration)");
+    j.key("x", ValueType::Real, "jet centre").units("m").required();
+    j.key("width", ValueType::Real, "jet width").units("m").required().min(0.0, false);
+    j.key("velocity", ValueType::Real, "superficial jet velocity").units("m/s").required().min(0.0);
+    j.key("start", ValueType::Real, "start time").units("s").default_value(0.0).min(0.0);
+    j.key("duration", ValueType::Real, "duration (default: to the end)").units("s").default_value(1e30).min(0.0, false);
+}
+
+namespace {
+ktgf::KtgfSet ktgf_from_case(const CaseTable& t) {
+    if (t.has("closures")) return ktgf::make_ktgf_set(ktgf::read_ktgf_closure_file(t.string("closures")));
+    const CaseTable& k = t.table("ktgf");
+    ktgf::KtgfModelNames n{k.string("rdf"), k.string("viscosity"), k.string("conductivity"), k.string("dissipation"),
+                           k.string("friction")};
+    ktgf::KtgfCoefficients c;
+    c.e = k.real("e");
+    ktgf::KtgfSet set = ktgf::make_ktgf_set(n, c);
+    set.use_slip_production = k.boolean("slip_production");
+    return set;
+}
+}  // namespace
+
+TfmScene tfm_scene_from_case(const CaseTable& t) {
+    TfmScene sc;
+    TfmSettings& s = sc.settings;
+    const int nx = static_cast<int>(t.integer("nx")), nz = static_cast<int>(t.integer("nz"));
+    s.grid = grid::StaggeredGrid({nx, 1, nz}, {t.real("width") / nx, t.real("depth"), t.real("height") / nz});
+    const auto gas_wall = t.string("gas_wall") == "free_slip" ? grid::BoundaryKind::FreeSlipWall : grid::BoundaryKind::NoSlipWall;
+    for (int side = 0; side < 2; ++side) s.bc.face(0, side).kind = gas_wall;
+    auto& inlet = s.bc.face(2, 0);
+    inlet.kind = grid::BoundaryKind::Inlet;
+    inlet.background_velocity = t.real("background_velocity");
+    if (t.table_lists().count("jets"))
+        for (const CaseTable& j : t.table_list("jets"))
+            inlet.jets.push_back(grid::Jet{j.real("x"), 0.0, j.real("width"), 0.0, j.real("velocity"), j.real("start"),
+                                           j.real("duration")});
+    s.bc.face(2, 1).kind = grid::BoundaryKind::PressureOutlet;
+    s.phases = PhaseProperties{t.real("rho_g"), t.real("mu_g"), t.real("rho_s"), t.real("d"), 9.81};
+    s.drag = t.string("drag");
+    s.ktgf = ktgf_from_case(t);
+    s.theta_model = theta_model_from_string(t.string("theta"));
+    s.solids_wall = solids_wall_from_string(t.string("solids_wall"));
+    s.jj_wall = ktgf::JohnsonJacksonWall{t.real("specularity"), t.real("wall_restitution"), 0.63};
+    s.numerics.convection = grid::limiter_from_string(t.string("convection"));
+    s.numerics.cfl = t.real("cfl");
+    s.numerics.dt_max = t.real("dt_max");
+    s.numerics.dt_initial = std::min(s.numerics.dt_initial, s.numerics.dt_max);
+    s.numerics.implicit_drag = t.boolean("implicit_drag");
+    sc.bed_height = t.real("bed_height");
+    sc.eps_bed = t.real("eps_bed");
+    sc.end_time = t.real("end_time");
+    sc.output_interval = t.real("output_interval");
+    sc.write_fields = t.boolean("fields");
+    validate(s);
+    make_drag_law(s.drag);  // unknown names fail here, before any work
+    return sc;
+}
+
+namespace {
+RectilinearGrid xdmf_grid(const grid::StaggeredGrid& g) {
+    RectilinearGrid r;
+    for (int i = 0; i <= g.n(0); ++i) r.x_nodes.push_back(g.face_position(0, i));
+    r.y_nodes = {0.0, g.length(1)};
+    for (int k = 0; k <= g.n(2); ++k) r.z_nodes.push_back(g.face_position(2, k));
+    return r;
+}
+
+void write_fields(FieldSeriesWriter& w, const TfmSolver& solver) {
+    const auto& g = solver.settings().grid;
+    const auto& st = solver.state();
+    std::vector<double> ug(3 * g.cell_count()), us(3 * g.cell_count());
+    for (int k = 0; k < g.n(2); ++k)
+        for (int i = 0; i < g.n(0); ++i) {
+            const std::size_t c = g.cell(i, 0, k);
+            for (int a : {0, 2}) {
+                ug[3 * c + a] = grid::cell_average(g, st.u_g, a, i, 0, k);
+                us[3 * c + a] = grid::cell_average(g, st.u_s, a, i, 0, k);
+            }
+        }
+    w.write_step(st.time, CellFields{{"eps_s", {st.eps_s.data, 1, "1"}},
+                                     {"theta", {st.theta.data, 1, "m^2/s^2"}},
+                                     {"p", {st.p.data, 1, "Pa"}},
+                                     {"u_g", {ug, 3, "m/s"}},
+                                     {"u_s", {us, 3, "m/s"}}});
+}
+}  // namespace
+
+TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out, Manifest& m) {
+    std::filesystem::create_directories(out);
+    TfmSolver solver(sc.settings);
+    solver.set_state(initial_bed(sc.settings, sc.bed_height, sc.eps_bed, sc.settings.bc.face(2, 0).background_velocity > 0));
+    std::unique_ptr<FieldSeriesWriter> fields;
+    if (sc.write_fields) fields = std::make_unique<FieldSeriesWriter>(out, xdmf_grid(sc.settings.grid));
+    std::string series = "time_s,dt_s,steps,rejected,bubbles,d_b_m,x_b_m,z_b_m,z_top_m,width_m,height_m,dp_Pa,solids_mass_kg\n";
+    TfmRunResult r;
+    const auto& g = sc.settings.grid;
+    double prev_z = 0, prev_t = 0;
+    auto record = [&] {
+        const auto b = find_bubbles(g, solver.state().eps_s);
+        const Bubble big = b.empty() ? Bubble{} : b.front();
+        const double dp = 1.5 * solver.row_pressure(0) - 0.5 * solver.row_pressure(1) - sc.settings.bc.face(2, 1).pressure;
+        series += fmt::format("{:.6g},{:.4g},{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.6g},{:.8g}\n", solver.state().time,
+                              solver.stats().last_dt, solver.stats().steps, solver.stats().rejected, b.size(), big.diameter,
+                              big.x, big.z, big.z_top, big.width, big.height, dp, solver.solids_mass());
+        if (big.cells > 0 && prev_z > 0 && solver.state().time > prev_t) r.rise_velocity = (big.z - prev_z) / (solver.state().time - prev_t);
+        prev_z = big.cells > 0 ? big.z : 0;
+        prev_t = solver.state().time;
+        r.bubble_diameter = big.diameter;
+        r.bubble_z = big.z;
+        if (fields) write_fields(*fields, solver);
+    };
+    record();
+    const auto t0 = std::chrono::steady_clock::now();
+    const int samples = static_cast<int>(std::ceil(sc.end_time / sc.output_interval - 1e-9));
+    for (int j = 1; j <= samples; ++j) {
+        solver.advance_to(std::min(sc.end_time, j * sc.output_interval));
+        record();
+    }
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.steps = solver.stats().steps;
+    r.rejected = solver.stats().rejected;
+    r.cell_steps_per_s = r.steps * static_cast<double>(g.cell_count()) / std::max(r.wall_seconds, 1e-9);
+    write_file_atomic(out / "series.csv", series);
+    m.add_file(std::filesystem::relative(out / "series.csv", m.run_dir()).string(), "tfm time series (bubble, pressure drop, mass)");
+    if (fields) m.add_file(std::filesystem::relative(fields->xmf_path(), m.run_dir()).string(), "tfm fields (XDMF)");
+    m.set_derived("tfm", {{"steps", r.steps}, {"rejected", r.rejected}, {"wall_s", r.wall_seconds},
+                          {"cell_steps_per_s", r.cell_steps_per_s}, {"bubble_diameter_m", r.bubble_diameter},
+                          {"bubble_z_m", r.bubble_z}, {"rise_velocity_m_s", r.rise_velocity},
+                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}});
+    m.add_wall_time("tfm", r.wall_seconds);
+    return r;
+}
+
+}  // namespace mlf::tfm
