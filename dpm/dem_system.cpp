@@ -31,7 +31,8 @@ DemSystem::DemSystem(std::vector<Species> species, ContactTable contacts, DemSet
 void DemSystem::initialise() {
     double d_max = 0.0;
     for (const auto& s : species_) d_max = std::max(d_max, s.diameter);
-    list_.configure(settings_.skin_fraction * d_max, d_max, settings_.box_lo.data(), settings_.box_hi.data());
+    list_.configure(settings_.skin_fraction * d_max, d_max, settings_.box_lo.data(), settings_.box_hi.data(),
+                    p_.size());
     wall_history_.resize(18 * p_.size(), 0.0);
     list_.rebuild(p_, wall_history_);
     ++counters_.rebuilds;

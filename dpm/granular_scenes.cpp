@@ -298,12 +298,20 @@ ShearResult run_shear(const GranularMaterial& m, const ShearSettings& s) {
     r.theta = block_average(theta, s.blocks);
     r.pressure_kinetic = block_average(pk, s.blocks);
     r.pressure_contact = block_average(pc, s.blocks);
-    std::vector<double> p(pk.size()), mu(pk.size()), work(pk.size());
-    for (std::size_t i = 0; i < pk.size(); ++i) {
+    const std::size_t ns = pk.size();
+    std::vector<double> p(ns), mu(ns), work(ns), pg(ns), mg(ns), gg(ns);
+    for (std::size_t i = 0; i < ns; ++i) {
         p[i] = pk[i] + pc[i];
         mu[i] = -sxz[i] / rate;
         work[i] = -sxz[i] * rate;
+        const double st = std::sqrt(theta[i]);
+        pg[i] = p[i] / (phi * m.density * theta[i]);
+        mg[i] = mu[i] / (m.density * d * st);
+        gg[i] = diss[i] * d / (m.density * theta[i] * st);
     }
+    r.pressure_group = block_average(pg, s.blocks);
+    r.viscosity_group = block_average(mg, s.blocks);
+    r.dissipation_group = block_average(gg, s.blocks);
     r.pressure = block_average(p, s.blocks);
     r.sigma_xz = block_average(sxz, s.blocks);
     r.viscosity = block_average(mu, s.blocks);

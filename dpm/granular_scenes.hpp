@@ -98,6 +98,9 @@ struct ShearResult {
     std::array<double, 3> box{};
     BlockStats theta, pressure, pressure_kinetic, pressure_contact, sigma_xz, viscosity;
     BlockStats dissipation, collision_frequency, shear_work;  // Γ and −σ_xz γ̇ in W/m³
+    // Dimensionless groups of REFERENCE.md §5, block-averaged sample by sample:
+    // p/(ε_sρ_sΘ), μ/(ρ_s d√Θ), Γd/(ρ_sΘ^{3/2}).
+    BlockStats pressure_group, viscosity_group, dissipation_group;
     double theta_bagnold = 0;  // K₃γ̇²/(K₄ε_s) at this γ̇ and the input e
     double theta_kt = 0;       // kt_shear_theta at this γ̇ and the input e
     long steps = 0;

@@ -9,10 +9,17 @@
 
 namespace mlf::dpm {
 
-void NeighborList::configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3]) {
+void NeighborList::configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3],
+                             std::size_t particles) {
     if (!(skin > 0.0)) throw InputError(fmt::format("neighbour skin {} m must be positive", skin));
     skin_ = skin;
     cell_ = max_diameter + skin;
+    // Never more than ~8 cells per particle: a dilute system (one falling sphere in a tall box)
+    // would otherwise clear millions of empty cells at every rebuild.
+    double volume = 1.0;
+    for (int a = 0; a < 3; ++a) volume *= box_hi[a] - box_lo[a];
+    const double max_cells = std::max(64.0, 8.0 * static_cast<double>(particles));
+    if (volume / (cell_ * cell_ * cell_) > max_cells) cell_ = std::cbrt(volume / max_cells);
     for (int a = 0; a < 3; ++a) {
         lo_[a] = box_lo[a];
         nc_[a] = std::max(1, static_cast<int>(std::floor((box_hi[a] - box_lo[a]) / cell_)));

@@ -15,7 +15,8 @@ namespace mlf::dpm {
 
 class NeighborList {
 public:
-    void configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3]);
+    void configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3],
+                   std::size_t particles);
 
     // Sorts `p` by cell, rebuilds the list and remaps the pair and wall histories.
     // `wall_history` holds 18 doubles per particle (3 per box wall) and is permuted with `p`.

@@ -30,7 +30,7 @@ PressureSolver::PressureSolver(const StaggeredGrid& grid, PressureSolverSettings
 
 namespace {
 template <class Solver>
-PressureSolveReport run_solver(Solver& solver, const Eigen::SparseMatrix<double, Eigen::RowMajor>& A,
+PressureSolveReport run_solver(Solver& solver, const Eigen::SparseMatrix<double>& A,
                                const Eigen::VectorXd& b, Eigen::VectorXd& x, const PressureSolverSettings& s) {
     solver.setTolerance(s.tolerance);
     solver.setMaxIterations(s.max_iterations);
@@ -86,14 +86,14 @@ PressureSolveReport PressureSolver::solve(const FaceField& K, const CellField& r
                 x[c] = p[c];
             }
     if (!has_dirichlet) b.array() -= b.mean();
-    Eigen::SparseMatrix<double, Eigen::RowMajor> A(n, n);
+    Eigen::SparseMatrix<double> A(n, n);
     A.setFromTriplets(triplets.begin(), triplets.end());
     PressureSolveReport report;
     if (settings_.kind == LinearSolverKind::ConjugateGradient) {
-        Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::Lower | Eigen::Upper> solver;
+        Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
         report = run_solver(solver, A, b, x, settings_);
     } else {
-        Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>> solver;
+        Eigen::BiCGSTAB<Eigen::SparseMatrix<double>> solver;
         report = run_solver(solver, A, b, x, settings_);
     }
     if (!has_dirichlet) x.array() -= x.mean();

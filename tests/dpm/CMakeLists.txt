@@ -2,4 +2,5 @@
 mlf_add_test(test_core_grid SOURCES test_core_grid.cpp DEPENDS mlf::core LABELS unit)
 mlf_add_test(test_contact_model SOURCES test_contact_model.cpp DEPENDS mlf::dpm LABELS unit)
 mlf_add_test(test_contacts SOURCES test_contacts.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)
+mlf_add_test(test_coupling SOURCES test_coupling.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)
 mlf_add_test(test_granular_scenes SOURCES test_granular_scenes.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 120)

@@ -1,0 +1,24 @@
+#pragma once
+// Initial particle placement: a loose cubic lattice (pitch `spacing` · d) filling a region from
+// its bottom up, with a seeded random jitter so that settling does not keep the lattice order
+// (DESIGN.md §3: randomness from an explicit seed).
+#include <array>
+#include <cstdint>
+
+#include "dpm/dem_system.hpp"
+
+namespace mlf::dpm {
+
+struct LatticeFill {
+    std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};  // region, m
+    long count = 0;                                  // particles to place
+    int species = 0;
+    double spacing = 1.1;  // lattice pitch / d
+    double jitter = 0.04;  // random offset amplitude / d
+    std::uint64_t seed = 1;
+};
+
+// Places `fill.count` particles; throws InputError if they do not fit in the region.
+void fill_lattice(DemSystem& system, const LatticeFill& fill);
+
+}  // namespace mlf::dpm

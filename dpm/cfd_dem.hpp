@@ -1,0 +1,56 @@
+#pragma once
+// CFD-DEM driver: one gas step of Δt_gas, then n_sub DEM steps of Δt_gas/n_sub with the gas force
+// on each particle held (seed paper: gas 10⁻⁴ s, particles ~10⁻⁵ s, Table 1). The DEM step is the
+// largest Δt_gas/n_sub not above dt_fraction · t_c (or the explicit DEM dt), so both clocks agree.
+// Order within a gas step: porosity from the particles → drag coefficients from the old gas
+// velocity → gas pressure-correction step with implicit drag → particle forces from the new gas
+// field → DEM sub-steps.
+#include <memory>
+#include <vector>
+
+#include "dpm/coupling.hpp"
+#include "dpm/dem_system.hpp"
+#include "dpm/gas_phase.hpp"
+
+namespace mlf::dpm {
+
+class CfdDem {
+public:
+    CfdDem(std::vector<Species> species, ContactTable contacts, DemSettings dem, grid::StaggeredGrid grid,
+           grid::BoundaryConditions bc, GasSettings gas, CouplingSettings coupling, DragLaw drag);
+
+    DemSystem& dem() { return *dem_; }
+    const DemSystem& dem() const { return *dem_; }
+    GasPhase& gas() { return gas_; }
+    const GasPhase& gas() const { return gas_; }
+    Coupling& coupling() { return coupling_; }
+    const Coupling& coupling() const { return coupling_; }
+    int substeps() const { return substeps_; }
+    double time() const { return time_; }
+    void set_time(double t) { time_ = t, dem_->set_time(t); }
+    long gas_steps() const { return gas_steps_; }
+    long pressure_iterations() const { return pressure_iterations_; }
+
+    // After particles are placed: neighbour list, forces, porosity (εⁿ = εⁿ⁺¹ at the start).
+    void initialise();
+    void step();
+
+    // Gas pressure drop from the distributor (extrapolated from the two lowest cell rows) to the
+    // outlet, without the gas's own hydrostatic head ρ_g g L, Pa.
+    double pressure_drop() const;
+    // Buoyant bed weight per distributor area Σ m (1 − ρ_g/ρ_s) g / A, Pa: the fluidised ΔP.
+    double bed_weight_per_area() const;
+    // 2 × mean particle height (the height of a uniform bed), m.
+    double bed_height() const;
+
+private:
+    std::unique_ptr<DemSystem> dem_;
+    GasPhase gas_;
+    Coupling coupling_;
+    int substeps_ = 1;
+    double time_ = 0.0;
+    long gas_steps_ = 0;
+    long pressure_iterations_ = 0;
+};
+
+}  // namespace mlf::dpm
