@@ -219,3 +219,137 @@ ktgf::KtgfClosureFile fitted_closure_file(const RestitutionFitResult& e_fit, con
 }
 
 }  // namespace mlf::fitting
+
+// ---- the fit half of the "ktgf" stage ----------------------------------------------------------
+
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/manifest.hpp"
+
+namespace mlf::fitting {
+
+namespace {
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+std::vector<CoolingCurve> read_cooling_curves(const Manifest& manifest, double diameter) {
+    const CsvTable t = read_csv(manifest.path("cooling_curves.csv"));
+    const auto phi = t.numbers("phi", "cooling_curves.csv"), time = t.numbers("t", "cooling_curves.csv"),
+               theta = t.numbers("theta", "cooling_curves.csv");
+    std::map<double, CoolingCurve> by_phi;
+    for (std::size_t i = 0; i < phi.size(); ++i) {
+        CoolingCurve& c = by_phi[phi[i]];
+        c.solid_fraction = phi[i];
+        c.diameter = diameter;
+        c.t.push_back(time[i]);
+        c.theta.push_back(theta[i]);
+    }
+    std::vector<CoolingCurve> out;
+    for (auto& [k, c] : by_phi) out.push_back(std::move(c));
+    return out;
+}
+
+struct GroupColumns {
+    const char* name;
+    const char* value;
+    const char* sigma;
+    double (*standard)(double, double);
+};
+constexpr GroupColumns kGroups[3] = {{"p", "p_group", "p_group_se", pressure_group_standard},
+                                     {"mu", "mu_group", "mu_group_se", viscosity_group_standard},
+                                     {"gamma", "gamma_group", "gamma_group_se", dissipation_group_standard}};
+
+nlohmann::json prefactor_json(const PrefactorFitResult& r) {
+    return {{"c", r.c},           {"stderr", finite_or_null(r.c_se)}, {"reduced_chi2", finite_or_null(r.reduced_chi2)},
+            {"n", r.n_points},    {"weighted", r.weighted},           {"warnings", r.warnings}};
+}
+}  // namespace
+
+KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest& manifest) {
+    KtgfFitStageResult out;
+    if (!(settings.diameter > 0.0)) throw InputError("ktgf fit: the particle diameter must be positive");
+    const CsvTable shear = read_csv(manifest.path("shear_stats.csv"));
+    const std::vector<CoolingCurve> curves = read_cooling_curves(manifest, settings.diameter);
+    out.restitution = fit_restitution(curves, settings.e_input < 1.0 ? settings.e_input : 0.95);
+    const double e = out.restitution.e;
+
+    const auto phi = shear.numbers("phi", "shear_stats.csv");
+    CsvTable groups;
+    groups.columns = {"phi"};
+    for (const auto& g : kGroups)
+        for (const char* suffix : {"", "_se", "_std_input", "_std_eff", "_fit"})
+            groups.columns.push_back(std::string(g.name) + suffix);
+    std::vector<std::vector<double>> rows(phi.size());
+    for (std::size_t i = 0; i < phi.size(); ++i) rows[i].push_back(phi[i]);
+    PrefactorFitResult* fits[3] = {&out.pressure, &out.viscosity, &out.dissipation};
+    for (int k = 0; k < 3; ++k) {
+        const auto v = shear.numbers(kGroups[k].value, "shear_stats.csv");
+        const auto se = shear.numbers(kGroups[k].sigma, "shear_stats.csv");
+        std::vector<GroupPoint> pts;
+        for (std::size_t i = 0; i < phi.size(); ++i) pts.push_back({phi[i], v[i], se[i], kGroups[k].standard(phi[i], e)});
+        *fits[k] = fit_prefactor(kGroups[k].name, pts);
+        for (std::size_t i = 0; i < phi.size(); ++i) {
+            const double std_eff = kGroups[k].standard(phi[i], e);
+            rows[i].insert(rows[i].end(), {v[i], se[i], kGroups[k].standard(phi[i], settings.e_input), std_eff,
+                                           fits[k]->c * std_eff});
+        }
+    }
+    for (const auto& r : rows) groups.add_row(r);
+    write_csv(manifest.path("ktgf_groups.csv"), groups);
+    manifest.add_file("ktgf_groups.csv", "measured KTGF groups against solid fraction, standard and fitted closures");
+
+    CsvTable cool;
+    cool.columns = {"phi", "t", "theta", "theta_fit"};
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+        const CoolingCurve& c = curves[k];
+        const double th0 = out.restitution.theta0[k];
+        const double A = 4.0 * c.solid_fraction * g0(c.solid_fraction) / (c.diameter * kSqrtPi);
+        for (std::size_t i = 0; i < c.t.size(); ++i) {
+            const double s = 1.0 + A * (1.0 - e * e) * std::sqrt(th0) * c.t[i];
+            cool.add_row({c.solid_fraction, c.t[i], c.theta[i], th0 / (s * s)});
+        }
+    }
+    write_csv(manifest.path("ktgf_cooling_fit.csv"), cool);
+    manifest.add_file("ktgf_cooling_fit.csv", "cooling curves and the fitted Haff law");
+
+    const auto file = fitted_closure_file(out.restitution, out.pressure, out.viscosity, out.dissipation,
+                                          "mlf ktgf stage: DEM cooling and Lees-Edwards shear");
+    ktgf::write_ktgf_closure_file(manifest.path(settings.out), file);
+    manifest.add_file(settings.out, "fitted KTGF closure file for the TFM");
+
+    const RestitutionFitResult& r = out.restitution;
+    nlohmann::json corr = nlohmann::json::object();
+    for (std::size_t i = 0; i < r.names.size(); ++i)
+        for (std::size_t j = 0; j < r.names.size(); ++j)
+            corr[r.names[i]][r.names[j]] = finite_or_null(r.covariance_ok ? r.correlation(i, j) : kNaN);
+    nlohmann::json j{{"e_input", settings.e_input},
+                     {"e_binary", settings.e_binary},
+                     {"e_eff", r.e},
+                     {"e_eff_stderr", finite_or_null(r.e_se)},
+                     {"theta0", r.theta0},
+                     {"restitution_correlation", corr},
+                     {"restitution_reduced_chi2", r.reduced_chi2},
+                     {"restitution_rms_rel_error", r.rms_rel_error},
+                     {"restitution_warnings", r.warnings},
+                     {"c_p", prefactor_json(out.pressure)},
+                     {"c_mu", prefactor_json(out.viscosity)},
+                     {"c_gamma", prefactor_json(out.dissipation)},
+                     {"closure_file", settings.out}};
+    write_file_atomic(manifest.path("ktgf_fit.json"), j.dump(2) + "\n");
+    manifest.add_file("ktgf_fit.json", "KTGF fit: e_eff, prefactors, uncertainties, correlations");
+    const std::vector<const std::vector<std::string>*> all_warnings{&r.warnings, &out.pressure.warnings,
+                                                                    &out.viscosity.warnings, &out.dissipation.warnings};
+    for (const auto* f : all_warnings)
+        for (const auto& w : *f) manifest.add_warning("ktgf fit: " + w);
+    manifest.set_derived("ktgf_e_eff", r.e);
+    manifest.set_derived("ktgf_e_eff_stderr", finite_or_null(r.e_se));
+    manifest.set_derived("ktgf_c_p", out.pressure.c);
+    manifest.set_derived("ktgf_c_mu", out.viscosity.c);
+    manifest.set_derived("ktgf_c_gamma", out.dissipation.c);
+    return out;
+}
+
+}  // namespace mlf::fitting

@@ -22,6 +22,10 @@
 
 #include "closures/ktgf/closure_file.hpp"
 
+namespace mlf {
+class Manifest;
+}
+
 namespace mlf::fitting {
 
 struct CoolingCurve {
@@ -70,5 +74,24 @@ PrefactorFitResult fit_prefactor(const std::string& group, const std::vector<Gro
 ktgf::KtgfClosureFile fitted_closure_file(const RestitutionFitResult& e_fit, const PrefactorFitResult& p_fit,
                                           const PrefactorFitResult& mu_fit, const PrefactorFitResult& gamma_fit,
                                           const std::string& source);
+
+// The fit half of the "ktgf" stage. Reads cooling_curves.csv and shear_stats.csv from the
+// manifest's folder (written by dpm/granular_campaign.hpp, or by the user in the same columns),
+// fits e_eff and the prefactors, and writes there: `out` (the closure file), ktgf_groups.csv
+// (measured groups against ε_s with σ, the standard closures at the input e and at e_eff, the
+// fitted ones), ktgf_cooling_fit.csv (Θ(t) and the fitted Haff curve) and ktgf_fit.json.
+struct KtgfFitSettings {
+    double e_input = 0.9;    // the spring–dashpot's input e (for the "standard" curves)
+    double e_binary = 0.9;   // binary-collision e of the integrator (reported beside e_eff)
+    double diameter = 0.0;   // m, of the cooling curves
+    std::string out = "closures.toml";
+};
+
+struct KtgfFitStageResult {
+    RestitutionFitResult restitution;
+    PrefactorFitResult pressure, viscosity, dissipation;
+};
+
+KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest& manifest);
 
 }  // namespace mlf::fitting
