@@ -1,6 +1,8 @@
 mlf_add_module(lbm
   SOURCES
+    benchmark.cpp
     boundary.cpp
+    campaign.cpp
     collision.cpp
     drag_point.cpp
     lattice_solver.cpp

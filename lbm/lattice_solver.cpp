@@ -6,6 +6,10 @@
 
 namespace mlf::lbm {
 
+namespace {
+constexpr std::int64_t kParallelCells = 100000;
+}
+
 std::array<double, 3> StepMeasure::total_force() const {
     std::array<double, 3> t{0, 0, 0};
     for (const auto& f : force)
@@ -51,8 +55,9 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     const double gx = g_[0], gy = g_[1], gz = g_[2];
     double sx = 0, sy = 0, sz = 0, rs = 0, u2m = 0;
     double rmin = std::numeric_limits<double>::infinity(), rmax = -rmin;
+    // Small boxes run on one thread: below ~1e5 cells the fork-join cost outweighs the sweep.
 #pragma omp parallel for collapse(2) schedule(static) reduction(+ : sx, sy, sz, rs) reduction(min : rmin) \
-    reduction(max : rmax, u2m)
+    reduction(max : rmax, u2m) if (N > kParallelCells)
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y) {
             // Row offsets of the 19 neighbours, read side (x - c_i) and write side (x + c_i).
@@ -127,7 +132,7 @@ void LatticeSolver::boundary_pass(bool after_odd, StepMeasure* m) {
     };
     if (!m) {
         // Reads and writes of different links never touch the same slot (lattice_solver.hpp).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (L > kParallelCells / 4)
         for (std::int64_t k = 0; k < L; ++k) {
             double star;
             f[slots[k].write] = value(k, star);
@@ -169,7 +174,7 @@ void LatticeSolver::add_mass(double delta) {
     const std::int64_t N = geometry_.cells();
     const std::uint8_t* solid = geometry_.solid().data();
     // w_i = w_opposite(i), so the update is the same in the natural and the swapped layout.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N > kParallelCells)
     for (std::int64_t c = 0; c < N; ++c)
         if (!solid[c])
             for (int i = 0; i < kQ; ++i) f_[i * N + c] += kW[i] * delta;

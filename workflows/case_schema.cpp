@@ -5,6 +5,9 @@
 #ifdef MLF_HAVE_FITTING
 #include "fitting/fit_stage.hpp"
 #endif
+#ifdef MLF_HAVE_LBM
+#include "lbm/campaign.hpp"
+#endif
 #ifdef MLF_HAVE_TFM
 #include "tfm/tfm_scene.hpp"
 #endif
@@ -22,6 +25,9 @@ const CaseSchema& case_schema() {
     static const CaseSchema schema = [] {
         CaseSchema s;
         add_output_schema(s);
+#ifdef MLF_HAVE_LBM
+        lbm::add_lbm_schema(s);
+#endif
 #ifdef MLF_HAVE_FITTING
         fitting::add_fit_schema(s);
 #endif

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/progress.hpp"
+#include "lbm/benchmark.hpp"
 #include "lbm/boundary.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/drag_point.hpp"
@@ -82,6 +83,25 @@ void add_lbm_commands(CLI::App& app) {
     lbm->require_subcommand(1);
     add_drag_command(*lbm);
     lbm->add_subcommand("list", "Collision operators and boundary schemes")->callback(lbm_list);
+
+    auto* bench = app.get_subcommand("bench");
+    auto b = std::make_shared<lbm::BenchSettings>();
+    auto json = std::make_shared<bool>(false);
+    auto* c = bench->add_subcommand("lbm", "LBM: in-place memory bandwidth, MLUPS at 1 and 2 threads, roofline");
+    c->add_option("--box", b->box, "empty periodic box, cells per side");
+    c->add_option("--steps", b->steps, "timed steps per measurement");
+    c->add_flag("--json", *json, "print one JSON object");
+    c->callback([b, json] {
+        const nlohmann::json r = lbm::run_lbm_benchmark(*b);
+        if (*json) {
+            std::cout << r.dump() << "\n";
+            return;
+        }
+        std::cout << fmt::format("bandwidth {:.2f} GB/s (2 threads), empty {}^3 box {:.2f} MLUPS (2 threads), roofline "
+                                 "{:.2f} MLUPS at 304 B/update, ratio {:.2f}\n",
+                                 r["bandwidth_gb_s"].get<double>(), b->box, r["mlups"].get<double>(),
+                                 r["roofline_mlups"].get<double>(), r["roofline_ratio"].get<double>());
+    });
 }
 
 }  // namespace mlf::cli

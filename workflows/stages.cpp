@@ -1,6 +1,9 @@
 #include "workflows/stages.hpp"
 
 #include "workflows/drag_compare.hpp"
+#ifdef MLF_HAVE_LBM
+#include "lbm/campaign.hpp"
+#endif
 #ifdef MLF_HAVE_TFM
 #include "tfm/tfm_scene.hpp"
 #endif
@@ -13,6 +16,12 @@ namespace mlf {
 namespace {
 std::vector<Stage> register_builtin_stages() {
     std::vector<Stage> stages;
+#ifdef MLF_HAVE_LBM
+    stages.push_back({"lbm", "LBM drag campaign on fixed sphere arrays -> drag table",
+                      [](const Case& c, Manifest& m, const RunOptions& o) {
+                          lbm::run_campaign(lbm::campaign_settings_from_case(c.root.table("lbm")), m, o.resume);
+                      }});
+#endif
 #ifdef MLF_HAVE_FITTING
     stages.push_back({"fit", "Ceres fit of a drag law to a drag table",
                       [](const Case& c, Manifest& m, const RunOptions&) {

@@ -1,0 +1,87 @@
+#include "lbm/benchmark.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include "core/timer.hpp"
+#include "lbm/lattice_solver.hpp"
+
+namespace mlf::lbm {
+
+namespace {
+constexpr double kBytesPerUpdate = 2.0 * 19 * 8;
+
+// Best of several passes of a[i] = s a[i] + t: one read and one write per double.
+double bandwidth_gb_s(std::vector<double>& a, int threads) {
+    const long n = long(a.size());
+    double best = 0;
+    for (int rep = 0; rep < 6; ++rep) {
+        Timer t;
+#pragma omp parallel for num_threads(threads) schedule(static)
+        for (long i = 0; i < n; ++i) a[i] = 0.999 * a[i] + 1e-3;
+        best = std::max(best, 16.0 * n / t.seconds() / 1e9);
+    }
+    return best;
+}
+
+nlohmann::json mlups(const VoxelGeometry& geo, int threads, long steps) {
+    omp_set_num_threads(threads);
+    LatticeSolver solver(geo, Trt(1.0, 3.0 / 16.0), BoundaryScheme::CentralLinear);
+    solver.set_body_force({1e-6, 0, 0});
+    solver.advance(2);  // first touch and warm-up
+    Timer t;
+    solver.advance(steps);
+    const double s = t.seconds();
+    const double fluid = double(geo.fluid_cells());
+    return {{"threads", threads}, {"mlups", fluid * steps / s / 1e6}, {"cells", geo.cells()},
+            {"fluid_cells", geo.fluid_cells()}, {"boundary_links", geo.links().size()}, {"seconds", s}};
+}
+}  // namespace
+
+nlohmann::json run_lbm_benchmark(const BenchSettings& b) {
+    const int max_threads = omp_get_max_threads();
+    nlohmann::json out;
+    std::vector<double> a(std::size_t(b.bandwidth_doubles), 1.0);
+    nlohmann::json bw = nlohmann::json::array();
+    double bw2 = 0;
+    for (int th : {1, 2}) {
+        const double g = bandwidth_gb_s(a, th);
+        bw.push_back({{"threads", th}, {"bandwidth_gb_s", g}});
+        if (th == 2) bw2 = g;
+    }
+    a.clear();
+    a.shrink_to_fit();
+    out["bandwidth"] = bw;
+
+    const VoxelGeometry empty(b.box);
+    nlohmann::json box_runs = nlohmann::json::array();
+    for (int th : {1, 2}) box_runs.push_back(mlups(empty, th, b.steps));
+    spdlog::info("bench lbm: empty {}^3 done", b.box);
+
+    const int n_spheres = std::max(1, int(std::lround(0.3 * std::pow(b.random_box, 3) / (M_PI * std::pow(b.random_d, 3) / 6))));
+    const double dia = std::cbrt(0.3 * std::pow(b.random_box, 3) * 6 / (M_PI * n_spheres));
+    const VoxelGeometry porous(make_random_array(n_spheres, b.random_box, dia, 1));
+    nlohmann::json porous_runs = nlohmann::json::array();
+    for (int th : {1, 2}) porous_runs.push_back(mlups(porous, th, b.steps));
+    omp_set_num_threads(max_threads);
+
+    const double mlups2 = box_runs[1]["mlups"].get<double>();
+    const double roof = bw2 * 1000.0 / kBytesPerUpdate;
+    out["empty_box"] = {{"box", b.box}, {"runs", box_runs}};
+    out["random_phi_0.3"] = {{"box", b.random_box}, {"spheres", n_spheres}, {"d", dia}, {"runs", porous_runs}};
+    out["mlups"] = mlups2;
+    out["bandwidth_gb_s"] = bw2;
+    out["bytes_per_update"] = kBytesPerUpdate;
+    out["roofline_mlups"] = roof;
+    out["roofline_ratio"] = mlups2 / roof;
+    out["memory_per_cell_bytes"] = 19 * 8 + 1;
+    out["collision"] = "trt";
+    out["precision"] = "double";
+    return out;
+}
+
+}  // namespace mlf::lbm
