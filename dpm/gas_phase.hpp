@@ -41,6 +41,8 @@ public:
 
     const grid::StaggeredGrid& grid() const { return grid_; }
     const grid::BoundaryConditions& boundaries() const { return bc_; }
+    // Inlet velocities and jets may change during a run (velocity sweeps); the face kinds may not.
+    grid::BoundaryConditions& boundaries() { return bc_; }
     const GasSettings& settings() const { return settings_; }
 
     // Porosity: `eps` is εⁿ⁺¹ (set by the coupling before step()), eps_old εⁿ.
