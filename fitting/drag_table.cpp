@@ -64,7 +64,7 @@ DragData from_hdf5(const std::filesystem::path& file, const std::string& target)
         H5::Exception::dontPrint();
         H5::H5File h5(src, H5F_ACC_RDONLY);
         H5::Group g = h5.nameExists("table") ? h5.openGroup("table") : h5.openGroup("/");
-        for (const std::string col : {std::string("phi"), std::string("re"), target})
+        for (const std::string& col : {std::string("phi"), std::string("re"), target})
             if (!g.nameExists(col))
                 throw InputError(fmt::format("{}: no dataset '{}' (a drag table needs phi, re and {})", src, col, target));
         d.phi = read_dataset(g, "phi", src);

@@ -29,7 +29,13 @@ std::vector<std::string> default_compare_laws() {
 namespace {
 std::string check_law_names(const CaseValue& v) {
     for (const auto& name : std::get<std::vector<std::string>>(v)) {
-        if (name.rfind("fitted:", 0) == 0) continue;
+        if (name == "fitted:@fit") continue;  // written by this run's [fit] stage
+        if (name.rfind("fitted:", 0) == 0) {
+            if (!std::filesystem::is_regular_file(name.substr(7)))
+                return fmt::format("fitted law file '{}' does not exist (relative to the working directory)",
+                                   name.substr(7));
+            continue;
+        }
         if (!drag_registry().contains(name))
             return fmt::format("unknown drag law '{}'{}", name, did_you_mean(name, drag_registry().names()));
     }
@@ -55,7 +61,12 @@ void add_compare_schema(CaseSchema& schema) {
     t.key("re_max", ValueType::Real, "upper end of the Re axis").default_value(1000.0).min(0.0, false);
     t.key("n_re", ValueType::Integer, "points on the Re axis").default_value(std::int64_t{96}).min(2).max(100000);
     t.key("plots", ValueType::Boolean, "draw the charts with matplotlib").default_value(true);
-    t.key("data", ValueType::String, "drag table to compare the laws with (CSV or HDF5: phi, re, F_d, optional sigma)");
+    t.key("data", ValueType::String, "drag table to compare the laws with (CSV or HDF5: phi, re, F_d, optional sigma)")
+        .check([](const CaseValue& v) {
+            const auto& f = std::get<std::string>(v);
+            return std::filesystem::is_regular_file(f) ? std::string()
+                                                       : fmt::format("data table '{}' does not exist", f);
+        });
     t.key("data_target", ValueType::String, "column of the data table").default_value(std::string("F_d")).choices({"F_d", "F_t"});
     t.key("bench", ValueType::String, "Google Benchmark JSON of bench_drag_laws: chart of cost against deviation");
 }
