@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <vector>
 
 #include <omp.h>
@@ -34,10 +35,14 @@ nlohmann::json mlups(const VoxelGeometry& geo, int threads, long steps) {
     solver.set_body_force({1e-6, 0, 0});
     solver.advance(2);  // first touch and warm-up
     Timer t;
+    const std::clock_t c0 = std::clock();
     solver.advance(steps);
     const double s = t.seconds();
+    // Process CPU time: on a shared machine the wall-clock rate also measures the other jobs.
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double fluid = double(geo.fluid_cells());
-    return {{"threads", threads}, {"mlups", fluid * steps / s / 1e6}, {"cells", geo.cells()},
+    return {{"threads", threads}, {"mlups", fluid * steps / s / 1e6}, {"mlups_per_cpu_core", fluid * steps / cpu / 1e6},
+            {"cpu_seconds", cpu}, {"cells", geo.cells()},
             {"fluid_cells", geo.fluid_cells()}, {"boundary_links", geo.links().size()}, {"seconds", s}};
 }
 }  // namespace
