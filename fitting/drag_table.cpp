@@ -1,9 +1,11 @@
 #include "fitting/drag_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <H5Cpp.h>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
@@ -17,6 +19,17 @@ double DragData::sigma_F_d(std::size_t i) const {
 }
 
 namespace {
+// An mlf drag table from runs with one realisation each has F_d_stderr = 0 everywhere: no σ was
+// measured, so the fit is unweighted (an explicit `sigma` column of zeros stays an error).
+void drop_unmeasured_stderr(DragData& d) {
+    if (std::all_of(d.sigma.begin(), d.sigma.end(), [](double x) { return x == 0.0; })) {
+        spdlog::info("{}: the standard-error column is zero everywhere (one realisation per point); fitting "
+                     "unweighted, with relative residuals",
+                     d.source);
+        d.sigma.clear();
+    }
+}
+
 DragData from_csv(const std::filesystem::path& file, const std::string& target) {
     const CsvTable t = read_csv(file);
     const std::string src = file.string();
@@ -38,8 +51,16 @@ DragData from_csv(const std::filesystem::path& file, const std::string& target) 
     d.phi = t.numbers("phi", src);
     d.re = t.numbers("re", src);
     d.F = t.numbers(target, src);
-    if (t.has_column("sigma")) d.sigma = t.numbers("sigma", src);
-    else if (t.has_column(target + "_stderr")) d.sigma = t.numbers(target + "_stderr", src);
+    if (t.has_column("sigma")) {
+        d.sigma = t.numbers("sigma", src);
+    } else if (t.has_column(target + "_stderr")) {
+        d.sigma = t.numbers(target + "_stderr", src);
+        drop_unmeasured_stderr(d);
+    } else if (target == "F_t" && t.has_column("F_d_stderr")) {
+        d.sigma = t.numbers("F_d_stderr", src);
+        for (std::size_t i = 0; i < d.sigma.size(); ++i) d.sigma[i] /= 1.0 - d.phi[i];  // σ(F_t) = σ(F_d)/(1−φ)
+        drop_unmeasured_stderr(d);
+    }
     return d;
 }
 
@@ -60,6 +81,7 @@ DragData from_hdf5(const std::filesystem::path& file, const std::string& target)
     DragData d;
     d.target = target;
     d.source = src;
+    bool from_stderr = false;
     try {
         H5::Exception::dontPrint();
         H5::H5File h5(src, H5F_ACC_RDONLY);
@@ -70,14 +92,23 @@ DragData from_hdf5(const std::filesystem::path& file, const std::string& target)
         d.phi = read_dataset(g, "phi", src);
         d.re = read_dataset(g, "re", src);
         d.F = read_dataset(g, target, src);
-        if (g.nameExists("sigma")) d.sigma = read_dataset(g, "sigma", src);
-        else if (g.nameExists(target + "_stderr")) d.sigma = read_dataset(g, target + "_stderr", src);
+        if (g.nameExists("sigma")) {
+            d.sigma = read_dataset(g, "sigma", src);
+        } else if (g.nameExists(target + "_stderr")) {
+            d.sigma = read_dataset(g, target + "_stderr", src);
+            from_stderr = true;
+        } else if (target == "F_t" && g.nameExists("F_d_stderr")) {
+            d.sigma = read_dataset(g, "F_d_stderr", src);
+            from_stderr = true;
+            for (std::size_t i = 0; i < d.sigma.size() && i < d.phi.size(); ++i) d.sigma[i] /= 1.0 - d.phi[i];
+        }
     } catch (const H5::Exception& e) {
         throw InputError(fmt::format("{}: cannot read the HDF5 drag table: {}", src, e.getDetailMsg()));
     }
     if (d.phi.empty()) throw InputError(fmt::format("{}: the table has no data rows", src));
     if (d.re.size() != d.phi.size() || d.F.size() != d.phi.size() || (!d.sigma.empty() && d.sigma.size() != d.phi.size()))
         throw InputError(fmt::format("{}: the columns differ in length", src));
+    if (from_stderr) drop_unmeasured_stderr(d);
     return d;
 }
 

@@ -42,6 +42,13 @@ TEST(DragTable, ReadsUserCsvWithAndWithoutSigma) {
     // An mlf drag table: F_d_stderr is the sigma of F_d.
     const auto c = scratch("c.csv", "phi,re,F_d,F_t,F_d_stderr,n_cells\n0.2,5,4.5,5.625,0.05,32\n");
     EXPECT_DOUBLE_EQ(read_drag_table(c).sigma[0], 0.05);
+    // ... with F_t as target, sigma(F_t) = F_d_stderr/(1-phi).
+    EXPECT_DOUBLE_EQ(read_drag_table(c, "F_t").sigma[0], 0.05 / 0.8);
+    // One realisation per point: stderr zero everywhere means unmeasured, the fit is unweighted.
+    const auto e = scratch("e.csv", "phi,re,F_d,F_t,F_d_stderr\n0.2,5,4.5,5.625,0\n0.3,5,7,10,0\n");
+    EXPECT_FALSE(read_drag_table(e).weighted());
+    // An explicit sigma of zero is an error.
+    EXPECT_THROW(read_drag_table(scratch("z.csv", "phi,re,F_d,sigma\n0.2,5,4.5,0\n")), InputError);
 }
 
 TEST(DragTable, ReadsHdf5) {

@@ -2,6 +2,7 @@
 // object, the law file used by name, the cases, and exit status 2 with no output for bad input.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -74,12 +75,22 @@ TEST(FitCli, JsonObjectAndLawFileUsedByName) {
 }
 
 TEST(FitCli, ExpressionFitFromTheIssue) {
+    const auto law = scratch("expr_law.toml");
     const CmdResult r = mlf("fit drag " + kTable +
-                      " --expr \"a*10*phi/(1-phi)^2 + b*(1-phi)^2*(1+1.5*sqrt(phi))\" --param a=1 --param b=1:0:10 --json");
+                      " --expr \"a*10*phi/(1-phi)^2 + b*(1-phi)^2*(1+1.5*sqrt(phi))\" --param a=1 --param b=1:0:10 --json"
+                      " --out " + law.string());
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["form"], "expression");
     EXPECT_EQ(j["parameters"].size(), 2u);
+    // A Stokes-only form on finite-Re data: the fit must say it does not describe them.
+    EXPECT_FALSE(j["warnings"].empty());
+    // The expression law file evaluates the expression with the fitted parameters.
+    const double a = j["parameters"]["a"], b = j["parameters"]["b"], phi = 0.3;
+    const double expected = a * 10 * phi / ((1 - phi) * (1 - phi)) + b * (1 - phi) * (1 - phi) * (1 + 1.5 * std::sqrt(phi));
+    const CmdResult e = mlf("drag eval fitted:" + law.string() + " --phi 0.3 --re 10 --json");
+    ASSERT_EQ(e.status, 0) << e.err;
+    EXPECT_NEAR(nlohmann::json::parse(e.out)["F_d"].get<double>(), expected, 1e-12 * expected);
 }
 
 void expect_bad_input(const std::string& args, const std::string& fragment) {
