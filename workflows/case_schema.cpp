@@ -5,6 +5,9 @@
 #ifdef MLF_HAVE_FITTING
 #include "fitting/fit_stage.hpp"
 #endif
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_FITTING)
+#include "dpm/granular_campaign.hpp"
+#endif
 #ifdef MLF_HAVE_LBM
 #include "lbm/campaign.hpp"
 #endif
@@ -30,6 +33,9 @@ const CaseSchema& case_schema() {
 #endif
 #ifdef MLF_HAVE_FITTING
         fitting::add_fit_schema(s);
+#endif
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_FITTING)
+        dpm::add_ktgf_schema(s);
 #endif
 #ifdef MLF_HAVE_TFM
         tfm::add_tfm_schema(s);
