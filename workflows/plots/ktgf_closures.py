@@ -58,8 +58,9 @@ def cooling_chart(stage, fit):
         ax.plot([c["t"][i] for i in idx], [c["theta_fit"][i] / th0 for i in idx], color=st["color"],
                 linestyle="-", label=f"Haff fit, φ = {phi:g}")
     se = fit["e_eff_stderr"] if fit["e_eff_stderr"] is not None else float("nan")
-    ax.set_title(f"homogeneous cooling: e_eff = {fit['e_eff']:.4f} ± {se:.4f} "
-                 f"(binary collision {fit['e_binary']:.4f}, input {fit['e_input']:.3g})")
+    ax.set_title(f"homogeneous cooling, Haff fit with one e for all curves\n"
+                 f"e_eff = {fit['e_eff']:.4f} ± {se:.4f} (binary collision {fit['e_binary']:.4f}, "
+                 f"input {fit['e_input']:.3g})")
     ax.set_xlabel("t [s]")
     ax.set_ylabel(r"$\Theta/\Theta_0$")
     ax.set_yscale("log")
