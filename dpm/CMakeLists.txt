@@ -8,6 +8,7 @@ mlf_add_module(dpm
     gas_phase.cpp
     coupling.cpp
     cfd_dem.cpp
+    benchmark.cpp
     periodic_dem.cpp
     granular_scenes.cpp
     granular_campaign.cpp

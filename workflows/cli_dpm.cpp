@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/progress.hpp"
+#include "dpm/benchmark.hpp"
 #include "dpm/contact_model.hpp"
 #include "workflows/cli.hpp"
 
@@ -59,6 +61,31 @@ void add_dpm_commands(CLI::App& app) {
     contact->add_flag("--wall", o->wall, "Particle-wall instead of particle-particle");
     contact->add_flag("--json", o->json, "Print one JSON object");
     contact->callback([o] { dpm_contact(*o); });
+
+    auto* bench = app.get_subcommand("bench");
+    auto b = std::make_shared<dpm::DpmBenchmarkOptions>();
+    auto bjson = std::make_shared<bool>(false);
+    auto* c = bench->add_subcommand("dpm", "DPM: particle-steps/s of a settling bed and the coupled bubbling bed, 1 and 2 threads");
+    c->add_option("--particles", b->settling_particles, "Spheres in the settling bed");
+    c->add_option("--steps", b->settling_steps, "Timed DEM steps of the settling bed");
+    c->add_option("--bubbling-particles", b->bubbling_particles, "Spheres in the bubbling bed");
+    c->add_option("--gas-steps", b->bubbling_gas_steps, "Timed gas steps of the bubbling bed");
+    c->add_option("--threads", b->max_threads, "Largest thread count (1..threads)");
+    c->add_flag("--json", *bjson, "Print one JSON object");
+    c->callback([b, bjson] {
+        const nlohmann::json r = dpm::run_dpm_benchmark(*b);
+        if (*bjson) {
+            std::cout << r.dump() << "\n";
+            return;
+        }
+        for (const auto& e : r["settling_bed"])
+            std::cout << fmt::format("settling bed  {} threads: {:.3g} particle-steps/s\n", e["threads"].get<int>(),
+                                     e["particle_steps_per_s"].get<double>());
+        for (const auto& e : r["bubbling_bed"])
+            std::cout << fmt::format("bubbling bed  {} threads: {:.3g} particle-steps/s ({:.3g} gas steps/s)\n",
+                                     e["threads"].get<int>(), e["particle_steps_per_s"].get<double>(),
+                                     e["gas_steps_per_s"].get<double>());
+    });
 }
 
 }  // namespace mlf::cli
