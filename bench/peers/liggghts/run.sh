@@ -19,7 +19,7 @@ meff = m / 2
 l = math.log(e)
 gn = 2 * math.sqrt(kn * meff) * abs(l) / math.sqrt(math.pi**2 + l * l)
 tc = math.pi / math.sqrt(kn / meff - (gn / (2 * meff))**2)
-print(f"KN={kn} KT={kn*2/7} GN={gn} GT={gn/2} DT={tc/20}")
+print(f"KN={kn} KT={kn*2/7} GN={gn/meff} GT={gn/2/meff} DT={tc/20}")
 PY
 )"
 work=$(mktemp -d)
