@@ -212,8 +212,8 @@ void solids_pressure(const TfmSettings& s, const std::vector<double>& eps, const
 // the old solids velocity, as in the solids flux: an arithmetic mean gives the face between a
 // settled bed's surface cell and the empty cell above solids that are not there, whose settling
 // drags the gas (a spurious pressure jump at the surface). Measured on the 4 × 80 bubbling column
-// at U = 0.35 m/s: ΔP/W = 1.052 with this choice, 1.139 with the arithmetic mean (see
-// tests/tfm/test_tfm_validation.cpp; the excess is not yet explained).
+// at U = 0.35 m/s with van Leer: ΔP/W = 1.052 with this choice, 1.139 with the arithmetic mean
+// (the excess comes from the advective-form momentum convection, docs/validation/tfm.md).
 void compute_drag(const TfmSettings& s, const DragLaw& law, StepWork& w) {
     const auto& g = s.grid;
     const auto lim = s.numerics.convection;
