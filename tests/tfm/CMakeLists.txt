@@ -1,2 +1,6 @@
 mlf_add_test(test_tfm_unit SOURCES test_tfm_unit.cpp DEPENDS mlf::tfm LABELS unit)
 mlf_add_test(test_tfm_validation SOURCES test_tfm_validation.cpp DEPENDS mlf::tfm LABELS validation TIMEOUT 300)
+mlf_add_cli_test(tfm_check_single_bubble COMMAND check cases/tfm_single_bubble.toml LABELS unit)
+mlf_add_cli_test(tfm_check_kuipers_jet COMMAND check cases/tfm_kuipers_jet.toml LABELS unit)
+mlf_add_cli_test(tfm_check_bubbling_bed COMMAND check cases/tfm_bubbling_bed.toml LABELS unit)
+mlf_add_cli_test(tfm_bench_json COMMAND bench tfm --json --time 0.005 LABELS unit PASS_REGEX "\"cell_steps_per_s\":[0-9]")
