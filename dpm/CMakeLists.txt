@@ -9,6 +9,7 @@ mlf_add_module(dpm
     coupling.cpp
     cfd_dem.cpp
     benchmark.cpp
+    statistics.cpp
     periodic_dem.cpp
     granular_scenes.cpp
     granular_campaign.cpp

@@ -5,3 +5,4 @@ mlf_add_test(test_contacts SOURCES test_contacts.cpp DEPENDS mlf::dpm LABELS val
 mlf_add_test(test_coupling SOURCES test_coupling.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)
 mlf_add_test(test_granular_scenes SOURCES test_granular_scenes.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 120)
 mlf_add_test(test_packed_bed SOURCES test_packed_bed.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 120)
+mlf_add_test(test_statistics SOURCES test_statistics.cpp DEPENDS mlf::dpm LABELS unit)
