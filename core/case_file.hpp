@@ -134,6 +134,10 @@ public:
     void set(const std::string& key, CaseValue value, int line = 0);
     CaseTable& add_table(const std::string& name);
     CaseTable& add_list_element(const std::string& name);
+    // Write access for programs that adjust a resolved case (pipeline hand-offs).
+    std::map<std::string, CaseValue>& mutable_values() { return values_; }
+    std::map<std::string, CaseTable>& mutable_tables() { return tables_; }
+    std::map<std::string, std::vector<CaseTable>>& mutable_table_lists() { return lists_; }
     void set_path(std::string path) { path_ = std::move(path); }
 
 private:

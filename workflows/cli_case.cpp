@@ -50,10 +50,11 @@ void run_case(const std::string& file, const std::string& out_option, bool resum
         return;
     }
     RunOptions options{resume, manifest.run_dir(), false};
+    const Case resolved = resolve_handoffs(c, options);
     for (const Stage* stage : to_run) {
         Timer stage_timer;
         spdlog::info("stage {}: {}", stage->table, stage->description);
-        stage->run(c, manifest, options);
+        stage->run(resolved, manifest, options);
         manifest.add_wall_time(stage->table, stage_timer.seconds());
     }
     manifest.add_wall_time("total", timer.seconds());

@@ -84,6 +84,31 @@ std::string stage_hash(const Case& c, const Stage& stage, const std::vector<Stag
     return hash_json(inputs);
 }
 
+std::string output_file(const Case& c, const std::string& stage, const std::string& key, const std::string& fallback,
+                        const std::string& suffix = "") {
+    if (c.root.has_table(stage) && c.root.table(stage).has(key)) return c.root.table(stage).string(key) + suffix;
+    return fallback;
+}
+
+std::string substitute(const std::string& value, const Case& c, const RunOptions& o) {
+    if (value == "@lbm") return (o.stage_output("lbm") / output_file(c, "lbm", "table", "drag_table.csv", ".csv")).string();
+    if (value == "fitted:@fit") return "fitted:" + (o.stage_output("fit") / output_file(c, "fit", "out", "drag_law.toml")).string();
+    if (value == "@fit") return (o.stage_output("fit") / output_file(c, "fit", "out", "drag_law.toml")).string();
+    if (value == "@ktgf") return (o.stage_output("ktgf") / output_file(c, "ktgf", "out", "closures.toml")).string();
+    return value;
+}
+
+void substitute_table(CaseTable& t, const Case& c, const RunOptions& o) {
+    for (auto& [key, value] : t.mutable_values()) {
+        if (auto* str = std::get_if<std::string>(&value)) *str = substitute(*str, c, o);
+        if (auto* list = std::get_if<std::vector<std::string>>(&value))
+            for (auto& item : *list) item = substitute(item, c, o);
+    }
+    for (auto& [name, sub] : t.mutable_tables()) substitute_table(sub, c, o);
+    for (auto& [name, list] : t.mutable_table_lists())
+        for (auto& sub : list) substitute_table(sub, c, o);
+}
+
 bool is_small_table(const std::filesystem::path& csv) {
     std::ifstream in(csv);
     std::string line;
@@ -127,13 +152,21 @@ void write_pipeline_report(const Case& c, const std::vector<StageOutcome>& outco
 
 }  // namespace
 
+Case resolve_handoffs(const Case& c, const RunOptions& options) {
+    Case out = c;
+    for (auto& [name, table] : out.root.mutable_tables())
+        if (name != "workflow" && name != "output") substitute_table(table, c, options);
+    return out;
+}
+
 std::vector<std::string> pipeline_stage_names(const Case& c) {
     std::vector<std::string> names;
     for (const Stage* s : selected_stages(c)) names.push_back(s->table);
     return names;
 }
 
-std::vector<StageOutcome> run_pipeline(const Case& c, Manifest& manifest, const RunOptions& options) {
+std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, const RunOptions& options) {
+    const Case c = resolve_handoffs(input, RunOptions{options.resume, manifest.run_dir(), true});
     const StageCache cache(manifest.run_dir());
     const auto& force = c.root.table("workflow").strings("force");
     std::vector<StageOutcome> outcomes;

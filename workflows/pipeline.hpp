@@ -27,6 +27,14 @@ struct StageOutcome {
     std::string hash;
 };
 
+// Hand-offs between stages are written in the case as tokens that name another stage's output:
+//   "@lbm"        the drag table of the [lbm] stage        (its `table` name + ".csv")
+//   "fitted:@fit" the drag law written by the [fit] stage  (its `out`)
+//   "@ktgf"       the KTGF closure file of the [ktgf] stage (its `out`)
+// They are replaced by real paths in every stage table before the stage runs (and before its
+// cache hash is taken), in a pipeline (run/<stage>/...) and in a flat run (run/...).
+Case resolve_handoffs(const Case& c, const RunOptions& options);
+
 // The stage names the pipeline of `c` runs, in order; throws InputError for an inconsistent
 // [workflow] table (called before anything is written).
 std::vector<std::string> pipeline_stage_names(const Case& c);

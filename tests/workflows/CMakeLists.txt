@@ -5,5 +5,5 @@ mlf_add_cli_test(cli_drag_list_json COMMAND drag list --json LABELS unit PASS_RE
 mlf_add_test(test_cli SOURCES test_cli.cpp LABELS unit DEPENDS mlf::core)
 add_dependencies(test_cli mlf)
 mlf_add_test(test_stage_cache_report SOURCES test_stage_cache_report.cpp LABELS unit DEPENDS mlf::workflows)
-mlf_add_test(test_pipeline SOURCES test_pipeline.cpp LABELS unit)
+mlf_add_test(test_pipeline SOURCES test_pipeline.cpp LABELS unit DEPENDS mlf::workflows)
 add_dependencies(test_pipeline mlf)

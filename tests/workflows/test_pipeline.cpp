@@ -69,6 +69,41 @@ TEST(Pipeline, CachesUnchangedStagesAndRerunsChangedOnes) {
     fs::remove_all(dir);
 }
 
+#ifdef MLF_HAVE_FITTING
+// Hand-off: the compare stage uses the law the fit stage wrote ("fitted:@fit"); a change in the
+// compare table reruns compare only, a change in the fit table reruns fit and compare.
+TEST(Pipeline, HandOffAndDownstreamReruns) {
+    const fs::path dir = fs::temp_directory_path() / ("mlf_pipeline_fit_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path case_file = dir / "wf.toml";
+    const fs::path run = dir / "run";
+    const std::string table = std::string(std::getenv("MLF_SOURCE_DIR")) + "/cases/data/example_drag_table.csv";
+    auto write_case = [&](const std::string& form, int n_phi) {
+        std::ofstream(case_file) << "[workflow]\n[fit]\ntable = \"" << table << "\"\nform = \"" << form
+                                 << "\"\nfolds = 0\n[compare]\nlaws = [\"bvk\", \"fitted:@fit\"]\nplots = false\n"
+                                 << "re = [1.0]\nn_phi = " << n_phi << "\n";
+    };
+    write_case("bvk_like", 8);
+    ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
+    ASSERT_TRUE(fs::exists(run / "fit" / "drag_law.toml"));
+    std::ifstream in(run / "compare" / "drag_vs_phi.csv");
+    const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(csv.find("fitted"), std::string::npos) << "the fitted law is not among the compared laws";
+
+    write_case("bvk_like", 9);
+    ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
+    EXPECT_TRUE(stage_cached(run, "fit"));
+    EXPECT_FALSE(stage_cached(run, "compare"));
+
+    write_case("koch_hill_like", 9);
+    ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string()), 0);
+    EXPECT_FALSE(stage_cached(run, "fit"));
+    EXPECT_FALSE(stage_cached(run, "compare")) << "compare must rerun when the law it reads changed";
+    fs::remove_all(dir);
+}
+#endif
+
 TEST(Pipeline, StageListedWithoutItsTableIsBadInput) {
     const fs::path dir = fs::temp_directory_path() / ("mlf_pipeline_bad_" + std::to_string(::getpid()));
     fs::create_directories(dir);
