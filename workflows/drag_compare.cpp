@@ -64,6 +64,7 @@ void add_compare_schema(CaseSchema& schema) {
     t.key("data", ValueType::String, "drag table to compare the laws with (CSV or HDF5: phi, re, F_d, optional sigma)")
         .check([](const CaseValue& v) {
             const auto& f = std::get<std::string>(v);
+            if (!f.empty() && f.front() == '@') return std::string();  // another stage's output (@lbm)
             return std::filesystem::is_regular_file(f) ? std::string()
                                                        : fmt::format("data table '{}' does not exist", f);
         });
