@@ -203,7 +203,9 @@ void check_shear(double phi, double bagnold_tol, double kt_tol) {
     EXPECT_NEAR(r.shear_work.mean / r.dissipation.mean, 1.0,
                 3.0 * std::hypot(r.shear_work.sigma / r.shear_work.mean, r.dissipation.sigma / r.dissipation.mean) +
                     0.01);
-    if (bagnold_tol > 0) EXPECT_NEAR(r.theta.mean / theta_kt, 1.0, bagnold_tol);
+    if (bagnold_tol > 0) {
+        EXPECT_NEAR(r.theta.mean / theta_kt, 1.0, bagnold_tol);
+    }
     EXPECT_NEAR(r.theta.mean / theta_gl, 1.0, kt_tol);
     EXPECT_LT(r.max_overlap, 0.03);
 }
