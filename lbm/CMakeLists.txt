@@ -10,3 +10,10 @@ mlf_add_module(lbm
     voxel_geometry.cpp
   DEPENDS
     mlf::core GSL::gsl OpenMP::OpenMP_CXX)
+
+# The stream-collide kernel is vectorised with GCC vector types; without an ISA flag they lower
+# to SSE2. Built and run on the same machine (setup.sh, CI), so the host's ISA is used.
+option(MLF_NATIVE_LBM "Compile the LBM module for the build machine's instruction set" ON)
+if(MLF_NATIVE_LBM)
+  target_compile_options(mlf_lbm PRIVATE -march=native)
+endif()

@@ -8,6 +8,7 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include "core/huge_page_buffer.hpp"
 #include "core/timer.hpp"
 #include "lbm/lattice_solver.hpp"
 
@@ -16,11 +17,17 @@ namespace mlf::lbm {
 namespace {
 constexpr double kBytesPerUpdate = 2.0 * 19 * 8;
 
-// Best of several passes of a[i] = s a[i] + t: one read and one write per double.
-double bandwidth_gb_s(std::vector<double>& a, int threads) {
+// The machine is a VM whose memory bandwidth other tenants share, so single passes scatter by
+// up to 2x; both ceilings and rates are therefore the best of several repetitions.
+constexpr int kBandwidthPasses = 20;
+constexpr int kTimedBlocks = 3;
+
+// Best of several passes of a[i] = s a[i] + t: one read and one write per double, in the same
+// huge-page memory the solver's populations live in.
+double bandwidth_gb_s(HugePageBuffer& a, int threads) {
     const long n = long(a.size());
     double best = 0;
-    for (int rep = 0; rep < 6; ++rep) {
+    for (int rep = 0; rep < kBandwidthPasses; ++rep) {
         Timer t;
 #pragma omp parallel for num_threads(threads) schedule(static)
         for (long i = 0; i < n; ++i) a[i] = 0.999 * a[i] + 1e-3;
@@ -34,34 +41,45 @@ nlohmann::json mlups(const VoxelGeometry& geo, int threads, long steps) {
     LatticeSolver solver(geo, Trt(1.0, 3.0 / 16.0), BoundaryScheme::CentralLinear);
     solver.set_body_force({1e-6, 0, 0});
     solver.advance(2);  // first touch and warm-up
-    Timer t;
-    const std::clock_t c0 = std::clock();
-    solver.advance(steps);
-    const double s = t.seconds();
-    // Process CPU time: on a shared machine the wall-clock rate also measures the other jobs.
-    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double fluid = double(geo.fluid_cells());
-    return {{"threads", threads}, {"mlups", fluid * steps / s / 1e6}, {"mlups_per_cpu_core", fluid * steps / cpu / 1e6},
-            {"cpu_seconds", cpu}, {"cells", geo.cells()},
-            {"fluid_cells", geo.fluid_cells()}, {"boundary_links", geo.links().size()}, {"seconds", s}};
+    double best = 0, best_cpu = 0, total_s = 0, total_cpu = 0;
+    nlohmann::json blocks = nlohmann::json::array();
+    for (int b = 0; b < kTimedBlocks; ++b) {
+        Timer t;
+        const std::clock_t c0 = std::clock();
+        solver.advance(steps);
+        const double s = t.seconds();
+        // Process CPU time: on a shared machine the wall-clock rate also measures the other jobs.
+        const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+        total_s += s;
+        total_cpu += cpu;
+        blocks.push_back(fluid * steps / s / 1e6);
+        best = std::max(best, fluid * steps / s / 1e6);
+        best_cpu = std::max(best_cpu, fluid * steps / cpu / 1e6);
+    }
+    return {{"threads", threads}, {"mlups", best}, {"mlups_blocks", blocks}, {"mlups_per_cpu_core", best_cpu},
+            {"cpu_seconds", total_cpu}, {"cells", geo.cells()}, {"fluid_cells", geo.fluid_cells()},
+            {"boundary_links", geo.links().size()}, {"seconds", total_s}, {"steps_per_block", steps}};
 }
 }  // namespace
 
 nlohmann::json run_lbm_benchmark(const BenchSettings& b) {
     const int max_threads = omp_get_max_threads();
     nlohmann::json out;
-    std::vector<double> a(std::size_t(b.bandwidth_doubles), 1.0);
+    HugePageBuffer a{std::size_t(b.bandwidth_doubles)};
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < b.bandwidth_doubles; ++i) a[std::size_t(i)] = 1.0;
+    // Measured before and after the LBM runs; the roofline takes the best 2-thread figure.
     nlohmann::json bw = nlohmann::json::array();
     double bw2 = 0;
-    for (int th : {1, 2}) {
-        const double g = bandwidth_gb_s(a, th);
-        bw.push_back({{"threads", th}, {"bandwidth_gb_s", g}});
-        if (th == 2) bw2 = g;
-    }
-    a.clear();
-    a.shrink_to_fit();
-    out["bandwidth"] = bw;
-
+    auto measure_bandwidth = [&](const char* when) {
+        for (int th : {1, 2}) {
+            const double g = bandwidth_gb_s(a, th);
+            bw.push_back({{"threads", th}, {"bandwidth_gb_s", g}, {"when", when}});
+            if (th == 2) bw2 = std::max(bw2, g);
+        }
+    };
+    measure_bandwidth("before");
     const VoxelGeometry empty(b.box);
     nlohmann::json box_runs = nlohmann::json::array();
     for (int th : {1, 2}) box_runs.push_back(mlups(empty, th, b.steps));
@@ -72,6 +90,9 @@ nlohmann::json run_lbm_benchmark(const BenchSettings& b) {
     const VoxelGeometry porous(make_random_array(n_spheres, b.random_box, dia, 1));
     nlohmann::json porous_runs = nlohmann::json::array();
     for (int th : {1, 2}) porous_runs.push_back(mlups(porous, th, b.steps));
+    measure_bandwidth("after");
+    a = HugePageBuffer{};
+    out["bandwidth"] = bw;
     omp_set_num_threads(max_threads);
 
     const double mlups2 = box_runs[1]["mlups"].get<double>();

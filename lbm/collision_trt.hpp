@@ -34,21 +34,29 @@ template <int P, class T>
     else return term<c>(z);
 }
 
+// Per-cell terms shared by the pairs of one weight class W (faces 1/18, edges 1/36), so that a
+// pair costs five multiply-adds: with fp2 = f_P + f_O and fm2 = f_P - f_O,
+//   even change dp = W[wp rho (1 - 3/2 u^2) - 3 ap u.g] + c.u (9/2 wp W rho c.u + 9 ap W c.g) - wp fp2/2,
+//   odd change  dm = 3 wm W rho c.u + 3 am W c.g - wm fm2/2,
+// which is -wp (f+ - f+eq) + ap S+ and -wm (f- - f-eq) + am S- of the header, expanded.
+template <class T>
+struct WeightTerms {
+    T base, k_even, k_odd;
+};
+
 // Relaxation of the pair (P, P + 9): even part with wp, odd part with wm, Guo source split alike.
+// c.g is uniform (the body force is), so its terms are scalars the compiler hoists out of a sweep.
 template <int P, class T>
-[[gnu::always_inline]] inline void relax_pair(T* f, T rho, T ux, T uy, T uz, T u2, T ug, T gx, T gy, T gz, double wp,
-                                              double wm, double ap, double am) {
+[[gnu::always_inline]] inline void relax_pair(T* f, T ux, T uy, T uz, const WeightTerms<T>& wt, double gx, double gy,
+                                              double gz, double wp, double wm, double ap, double am) {
     constexpr int O = P + kHalf;
     constexpr double w = kW[P];
+    const double cg = cdot<P>(gx, gy, gz);
+    const double even_force = 9.0 * ap * w * cg, odd_force = 3.0 * am * w * cg;
     const T cu = cdot<P>(ux, uy, uz);
-    const T cg = cdot<P>(gx, gy, gz);
-    const T feq_p = w * rho * (1.0 + 4.5 * cu * cu - 1.5 * u2);
-    const T feq_m = w * rho * 3.0 * cu;
-    const T s_p = w * (9.0 * cu * cg - 3.0 * ug);
-    const T s_m = w * 3.0 * cg;
-    const T fp = 0.5 * (f[P] + f[O]), fm = 0.5 * (f[P] - f[O]);
-    const T dp = -wp * (fp - feq_p) + ap * s_p;
-    const T dm = -wm * (fm - feq_m) + am * s_m;
+    const T fp2 = f[P] + f[O], fm2 = f[P] - f[O];
+    const T dp = wt.base + cu * (wt.k_even * cu + even_force) - (0.5 * wp) * fp2;
+    const T dm = wt.k_odd * cu + odd_force - (0.5 * wm) * fm2;
     f[P] += dp + dm;
     f[O] += dp - dm;
 }
@@ -56,8 +64,8 @@ template <int P, class T>
 // Straight-line kernel over the 9 pairs (no loops left), for T = double (one cell) or a GCC vector
 // of doubles (several cells at once, lane-wise). Returns rho and the half-force velocity.
 template <class T, int... P>
-[[gnu::always_inline]] inline void collide_two_rate(T* f, T gx, T gy, T gz, double wp, double wm, T& rho, T& ux, T& uy,
-                                                    T& uz, std::integer_sequence<int, P...>) {
+[[gnu::always_inline]] inline void collide_two_rate(T* f, double gx, double gy, double gz, double wp, double wm, T& rho,
+                                                    T& ux, T& uy, T& uz, std::integer_sequence<int, P...>) {
     static_assert(kCx[1] == 1 && kCy[2] == 1 && kCz[3] == 1 && kCx[4] == 1 && kCy[4] == 1 && kCy[5] == -1 &&
                       kCz[6] == 1 && kCz[7] == -1 && kCy[8] == 1 && kCz[8] == 1 && kCz[9] == -1,
                   "momentum sums below assume the D3Q19 ordering of d3q19.hpp");
@@ -75,9 +83,11 @@ template <class T, int... P>
     const T u2 = ux * ux + uy * uy + uz * uz;
     const T ug = ux * gx + uy * gy + uz * gz;
     const double ap = 1.0 - 0.5 * wp, am = 1.0 - 0.5 * wm;
-    const T feq0 = kW0 * rho * (1.0 - 1.5 * u2);
-    f[0] += -wp * (f[0] - feq0) + ap * kW0 * (-3.0 * ug);
-    (relax_pair<P>(f, rho, ux, uy, uz, u2, ug, gx, gy, gz, wp, wm, ap, am), ...);
+    const T rest = rho * (1.0 - 1.5 * u2);
+    f[0] += -wp * (f[0] - kW0 * rest) - (3.0 * ap * kW0) * ug;
+    const WeightTerms<T> face{(wp * kW1) * rest - (3.0 * ap * kW1) * ug, (4.5 * wp * kW1) * rho, (3.0 * wm * kW1) * rho};
+    const WeightTerms<T> edge{(wp * kW2) * rest - (3.0 * ap * kW2) * ug, (4.5 * wp * kW2) * rho, (3.0 * wm * kW2) * rho};
+    (relax_pair<P>(f, ux, uy, uz, kW[P] == kW1 ? face : edge, gx, gy, gz, wp, wm, ap, am), ...);
 }
 inline constexpr auto kPairs = std::integer_sequence<int, 1, 2, 3, 4, 5, 6, 7, 8, 9>{};
 }  // namespace detail
@@ -93,7 +103,7 @@ inline constexpr auto kPairs = std::integer_sequence<int, 1, 2, 3, 4, 5, 6, 7, 8
 // The same on kVec cells at once: f[i] holds population i of the kVec cells.
 inline constexpr int kVec = 4;
 using VecD = double __attribute__((vector_size(kVec * sizeof(double))));
-[[gnu::always_inline]] inline void collide_two_rate(VecD* f, VecD gx, VecD gy, VecD gz, double wp, double wm,
+[[gnu::always_inline]] inline void collide_two_rate(VecD* f, double gx, double gy, double gz, double wp, double wm,
                                                     VecD& rho, VecD& ux, VecD& uy, VecD& uz) {
     detail::collide_two_rate(f, gx, gy, gz, wp, wm, rho, ux, uy, uz, detail::kPairs);
 }

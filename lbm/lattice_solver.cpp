@@ -9,6 +9,20 @@ namespace mlf::lbm {
 
 namespace {
 constexpr std::int64_t kParallelCells = 100000;
+// Software prefetch distance along a stream, in doubles (4 cache lines). The hardware prefetcher
+// does not keep 19 (even step) or 38 (odd step) streams ahead on its own: measured on the 2-core
+// EPYC VM, 32 doubles ahead lifts the empty 128^3 box from ~47 to ~90 MLUPS on one core; 16 to
+// 64 perform alike.
+constexpr int kPrefetch = 32;
+
+// Distance in doubles between the 19 population arrays. With a plain stride of N cells (N = 128^3
+// = 2^21) all 19 read and 19 write streams of a row start at the same offset modulo 4 KiB, so they
+// fall into the same L1 set and the same 4K-alias class, and the 8-way L1 thrashes. A stride of a
+// multiple of 512 doubles plus 9 cache lines (576 B) gives the 19 streams 19 different sets.
+std::int64_t population_stride(std::int64_t cells) {
+    constexpr std::int64_t kPage = 512, kShift = 72;
+    return (cells + kPage - 1) / kPage * kPage + kShift;
+}
 }
 
 std::array<double, 3> StepMeasure::total_force() const {
@@ -26,11 +40,13 @@ bool StepMeasure::finite() const {
 LatticeSolver::LatticeSolver(const VoxelGeometry& geometry, CollisionModel collision, BoundaryScheme boundary)
     : geometry_(geometry), collision_(std::move(collision)), boundary_(boundary) {
     const std::int64_t N = geometry.cells();
-    f_.resize(std::size_t(kQ) * N);
+    stride_ = population_stride(N);
+    const std::int64_t S = stride_;
+    f_ = HugePageBuffer(std::size_t(kQ) * S);
     // Fluid at rest, rho = 1, in the natural layout (what an odd step leaves behind).
 #pragma omp parallel for schedule(static)
     for (std::int64_t c = 0; c < N; ++c)
-        for (int i = 0; i < kQ; ++i) f_[i * N + c] = kW[i];
+        for (int i = 0; i < kQ; ++i) f_[i * S + c] = kW[i];
     // Runs of consecutive fluid cells along x, row by row (the sweep's work list).
     const int n = geometry.n();
     const std::uint8_t* solid = geometry.solid().data();
@@ -58,8 +74,8 @@ LatticeSolver::LatticeSolver(const VoxelGeometry& geometry, CollisionModel colli
         // After an even step the post-collision f_j of cell y sits in slot opposite(j) of y; after an
         // odd step it sits in slot j of y + c_j. The next sweep reads f_ib(x_f) from slot i of x_s
         // (odd) or from slot ib of x_f (even).
-        even_slots_.push_back({o * N + xf, i * N + xf, o * N + xb, i * N + xs});
-        odd_slots_.push_back({i * N + xs, o * N + xb, i * N + xf, o * N + xf});
+        even_slots_.push_back({o * S + xf, i * S + xf, o * S + xb, i * S + xs});
+        odd_slots_.push_back({i * S + xs, o * S + xb, i * S + xf, o * S + xf});
     }
 }
 
@@ -109,7 +125,6 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
     int x = x0;
     if constexpr (TwoRate<Op>) {
         const double wp = op.rate_plus(), wm = op.rate_minus();
-        const VecD vgx = VecD{} + gx, vgy = VecD{} + gy, vgz = VecD{} + gz;
         const double* rd[kQ];
         double* wr[kQ];
         for (int i = 0; i < kQ; ++i) {
@@ -117,10 +132,15 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
             wr[i] = dst[i] + shift * kCx[i];
         }
         for (; x + kVec <= x1; x += kVec) {
-            VecD F[kQ];
-            for (int i = 0; i < kQ; ++i) std::memcpy(&F[i], rd[i] + x, sizeof(VecD));
+            VecD F[kQ];  // fully unrolled loops keep F in registers (32 with AVX-512VL)
+#pragma GCC unroll 19
+            for (int i = 0; i < kQ; ++i) {
+                __builtin_prefetch(rd[i] + x + kPrefetch);
+                std::memcpy(&F[i], rd[i] + x, sizeof(VecD));
+            }
             VecD rho, ux, uy, uz;
-            collide_two_rate(F, vgx, vgy, vgz, wp, wm, rho, ux, uy, uz);
+            collide_two_rate(F, gx, gy, gz, wp, wm, rho, ux, uy, uz);
+#pragma GCC unroll 19
             for (int i = 0; i < kQ; ++i) std::memcpy(wr[i] + x, &F[i], sizeof(VecD));
             if constexpr (Measure) {
                 for (int b = 0; b < kVec; ++b) {
@@ -157,7 +177,7 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
 template <class Op, bool Odd, bool Measure>
 void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     const int n = geometry_.n();
-    const std::int64_t N = geometry_.cells();
+    const std::int64_t N = geometry_.cells(), P = stride_;
     double* const f = f_.data();
     const double gx = g_[0], gy = g_[1], gz = g_[2];
     const std::int64_t S = std::int64_t(spans_.size());
@@ -174,11 +194,11 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
             for (int i = 0; i < kQ; ++i) {
                 if constexpr (Odd) {
                     const int o = opposite(i);
-                    src[i] = f + o * N + (std::int64_t((sp.z - kCz[i] + n) % n) * n + (sp.y - kCy[i] + n) % n) * n;
-                    dst[i] = f + i * N + (std::int64_t((sp.z + kCz[i] + n) % n) * n + (sp.y + kCy[i] + n) % n) * n;
+                    src[i] = f + o * P + (std::int64_t((sp.z - kCz[i] + n) % n) * n + (sp.y - kCy[i] + n) % n) * n;
+                    dst[i] = f + i * P + (std::int64_t((sp.z + kCz[i] + n) % n) * n + (sp.y + kCy[i] + n) % n) * n;
                 } else {
-                    src[i] = f + i * N + sp.row;
-                    dst[i] = f + opposite(i) * N + sp.row;
+                    src[i] = f + i * P + sp.row;
+                    dst[i] = f + opposite(i) * P + sp.row;
                 }
             }
             std::int64_t ro[kQ], wo[kQ];
@@ -190,10 +210,14 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
                 update_cell<Op, Measure>(op, src, dst, ro, wo, gx, gy, gz, acc.sx, acc.sy, acc.sz, acc.rs, acc.u2m,
                                          acc.rmin, acc.rmax);
             };
+            // Even steps touch only the cell's own slots, so a whole run is interior; odd steps
+            // wrap around at x = 0 and x = n-1.
             int x0 = sp.x0, x1 = sp.x1;
-            if (x0 == 0) edge_cell(x0++);
-            const bool last = x1 == n && x1 > x0;
+            const bool first = Odd && x0 == 0;
+            if (first) ++x0;
+            const bool last = Odd && x1 == n && x1 > x0;
             if (last) --x1;
+            if (first) edge_cell(0);
             interior_run<Op, Measure>(op, src, dst, Odd ? 1 : 0, x0, x1, gx, gy, gz, acc);
             if (last) edge_cell(n - 1);
         }
@@ -284,7 +308,7 @@ void LatticeSolver::add_mass(double delta) {
 #pragma omp parallel for schedule(static) if (N > kParallelCells)
     for (std::int64_t c = 0; c < N; ++c)
         if (!solid[c])
-            for (int i = 0; i < kQ; ++i) f_[i * N + c] += kW[i] * delta;
+            for (int i = 0; i < kQ; ++i) f_[i * stride_ + c] += kW[i] * delta;
 }
 
 void LatticeSolver::advance(long steps) {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_page_buffer.hpp"
 #include "lbm/boundary.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/voxel_geometry.hpp"
@@ -64,7 +65,8 @@ private:
     CollisionModel collision_;
     BoundaryScheme boundary_;
     std::array<double, 3> g_{0, 0, 0};
-    std::vector<double> f_;
+    HugePageBuffer f_;  // population i of cell c at f_[i * stride_ + c]
+    std::int64_t stride_ = 0;
     std::vector<Span> spans_;
     std::vector<LinkSlots> even_slots_, odd_slots_;
     long steps_ = 0;
