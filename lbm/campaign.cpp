@@ -69,7 +69,7 @@ void add_lbm_schema(CaseSchema& schema) {
         .default_value(std::string("cli"))
         .check([](const CaseValue& v) { return check_registry_name(v, false); });
     t.key("tau", ValueType::Real, "relaxation time; 0 lets the sizing choose").default_value(0.0).min(0.0);
-    t.key("mach_max", ValueType::Real, "design limit on the estimated peak Mach number").default_value(0.1).min(0.0, false).max(0.5);
+    t.key("mach_max", ValueType::Real, "design limit on the estimated peak Mach number").default_value(0.17).min(0.0, false).max(0.5);
     t.key("tolerance", ValueType::Real, "steady state: relative change of F_d per check").default_value(1e-5).min(0.0, false).max(0.1);
     t.key("check_interval", ValueType::Integer, "steps between steady-state checks").default_value(std::int64_t{100}).min(4).max(100000);
     t.key("max_steps", ValueType::Integer, "step limit per realisation").default_value(std::int64_t{200000}).min(100);

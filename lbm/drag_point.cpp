@@ -20,10 +20,13 @@ constexpr double kTauMin = 0.5 + 1e-4;
 const double kCs = std::sqrt(kCs2);
 
 // A rough F_d(phi, Re) only to pick the initial force: the van der Hoef 2005 Stokes form with a
-// mild Re term. The measurement does not depend on it.
+// mild Re term, at or below the Tenneti 2011 and BVK 2007 values up to Re = 300, so the started
+// flow approaches the target from below (an impulsively started flow at small viscosity
+// overshoots its steady velocity before the boundary layers form). The measurement does not
+// depend on it.
 double drag_guess(double phi, double re) {
     const double e = 1.0 - phi;
-    return (10.0 * phi / (e * e) + e * e * (1.0 + 1.5 * std::sqrt(phi))) * (1.0 + 0.1 * std::pow(re, 0.75));
+    return (10.0 * phi / (e * e) + e * e * (1.0 + 1.5 * std::sqrt(phi))) * (1.0 + 0.04 * std::pow(re, 0.75));
 }
 
 double mach_estimate(double u_s, double phi) { return 3.0 * u_s / ((1.0 - phi) * kCs); }
@@ -122,10 +125,20 @@ StepMeasure average(const StepMeasure& a, const StepMeasure& b) {
     return m;
 }
 
-[[noreturn]] void diverged(const std::string& what, long step, const DragPointSpec& s) {
-    throw SolverError(fmt::format("LBM diverged at step {}: {} (collision {}, tau and d as logged); "
+// Stability, measured (docs/validation/lbm.md): random arrays at phi = 0.3-0.5 ran with
+// tau - 1/2 >= 0.012 and diverged below it at d = 12-24, so the message names the d that
+// reaches that margin at the same Re and Mach limit (tau - 1/2 grows linearly with d there).
+constexpr double kStableTauMargin = 0.012;
+
+[[noreturn]] void diverged(const std::string& what, long step, const DragPointSpec& s, const LatticeSizing& z) {
+    std::string hint;
+    if (s.re > 0 && z.tau - 0.5 < kStableTauMargin)
+        hint = fmt::format("; tau - 1/2 = {:.4f} is below the {} at which random arrays ran stably: "
+                           "d >= {:.0f} reaches it at this Re",
+                           z.tau - 0.5, kStableTauMargin, std::ceil(z.diameter * kStableTauMargin / (z.tau - 0.5)));
+    throw SolverError(fmt::format("LBM diverged at step {}: {} (collision {}, tau = {:.5f}, d = {:.2f}){}; "
                                   "raise d or tau, lower Re or the Mach limit, or use trt instead of bgk",
-                                  step, what, s.collision));
+                                  step, what, s.collision, z.tau, z.diameter, hint));
 }
 }  // namespace
 
@@ -141,19 +154,21 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
     solver.set_body_force({g, 0, 0});
     const double cells = double(geo.cells());
     const bool target_re = s.re > 0;
-    double F_prev = 0, u_prev = 0;
+    double F_prev = 0;
+    constexpr std::size_t kWindowChecks = 20;
+    std::vector<std::array<double, 2>> window;  // (F_d, Re) at checks near the target Re
     while (solver.steps() < s.max_steps) {
         solver.advance(s.check_interval - 2);
         // Two consecutive steps (one even, one odd): the AA-pattern steady state may carry a
         // period-two staggered mode, which the pair average removes from U_s and the force.
         const StepMeasure m = average(solver.advance_measured(), solver.advance_measured());
         const long step = solver.steps();
-        if (!m.finite()) diverged("non-finite density or velocity", step, s);
+        if (!m.finite()) diverged("non-finite density or velocity", step, s, z);
         const double mach = std::sqrt(m.u2_max) / kCs;
         r.mach_peak = std::max(r.mach_peak, mach);
-        if (mach > s.mach_fail) diverged(fmt::format("peak Mach number {:.3f} above {}", mach, s.mach_fail), step, s);
+        if (mach > s.mach_fail) diverged(fmt::format("peak Mach number {:.3f} above {}", mach, s.mach_fail), step, s, z);
         if (m.rho_min < 0.9 || m.rho_max > 1.1)
-            diverged(fmt::format("density range [{:.4f}, {:.4f}] outside [0.9, 1.1]", m.rho_min, m.rho_max), step, s);
+            diverged(fmt::format("density range [{:.4f}, {:.4f}] outside [0.9, 1.1]", m.rho_min, m.rho_max), step, s, z);
         const double rho_mean = m.rho_sum / double(geo.fluid_cells());
         if (std::abs(rho_mean - 1.0) > 1e-9) solver.add_mass(1.0 - rho_mean);
         r.u_s = m.u_sum[0] / cells;
@@ -165,28 +180,51 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
         r.rho_min = m.rho_min;
         r.rho_max = m.rho_max;
         const double change = std::abs(r.F_d - F_prev) / std::abs(r.F_d);
-        const double u_change = std::abs(r.u_s - u_prev) / std::abs(r.u_s);
-        const double u_prev_check = u_prev;
         F_prev = r.F_d;
-        u_prev = r.u_s;
         spdlog::debug("lbm: step {} F_d={:.7g} Re={:.5g} g={:.4g} change={:.2e}", step, r.F_d, r.re, g, change);
         if (target_re) {
             const double miss = s.re / r.re - 1.0;
-            // Adjust only once the flow has settled to the present force, so the controller does
-            // not chase the viscous transient; g ~ U^(1..2), so a square-root step cannot overshoot.
-            if (std::abs(miss) > 1e-3) {
-                if (u_change < 1e-3) {
-                    g *= std::clamp(std::sqrt(s.re / r.re), 0.5, 2.0);
-                    solver.set_body_force({g, 0, 0});
-                } else if (r.re > 1.02 * s.re && r.u_s > u_prev_check) {
-                    // Past the target and still accelerating (at small viscosity the initial force
-                    // guess can be far too large, and waiting for the transient to settle runs into
-                    // the Mach limit): cut the force in proportion at once.
-                    g *= std::clamp(s.re / r.re, 0.5, 1.0);
+            // Drag-based control: set the force to what the spheres take now, scaled to the target
+            // velocity with f ~ U^1.5 (between the Stokes U and the inertial U^2). Far from steady
+            // the spheres take less than the force (the fluid accelerates), so this follows the
+            // drag relaxation of the array (tens to hundreds of steps) instead of waiting for the
+            // viscous settling of the box (L^2/nu, ~1e5 steps at small phi), and it cannot run
+            // away at small viscosity: past the target velocity it cuts the force at once.
+            const double g_spheres = m.total_force()[0] / double(geo.fluid_cells());
+            // Half steps towards that force keep the controller from feeding an unsteady wake.
+            if (std::abs(miss) > 1e-3 || r.balance_error > 1e-3) {
+                if (g_spheres > 0) {
+                    const double g_target = g_spheres * std::pow(s.re / r.re, 1.5);
+                    g = std::clamp(0.5 * (g + g_target), 0.5 * g, 2.0 * g);
                     solver.set_body_force({g, 0, 0});
                 }
-                continue;
             }
+            // A statistically steady flow (unsteady wakes at Re >~ 100): the means of F_d over two
+            // consecutive windows agree to 10 x tolerance and Re is on target on average.
+            if (std::abs(miss) < 2e-2) {
+                window.push_back({r.F_d, r.re});
+                if (window.size() >= 2 * kWindowChecks) {
+                    const auto mean = [&](std::size_t from, int k) {
+                        double sum = 0;
+                        for (std::size_t j = from; j < from + kWindowChecks; ++j) sum += k ? window[j][1] : window[j][0];
+                        return sum / kWindowChecks;
+                    };
+                    const std::size_t n = window.size();
+                    const double F1 = mean(n - kWindowChecks, 0), F0 = mean(n - 2 * kWindowChecks, 0);
+                    const double re1 = mean(n - kWindowChecks, 1);
+                    if (std::abs(F1 - F0) < 10 * s.tolerance * F1 && std::abs(re1 / s.re - 1) < 2e-3) {
+                        double var = 0;
+                        for (std::size_t j = n - kWindowChecks; j < n; ++j) var += std::pow(window[j][0] - F1, 2);
+                        r.F_d = F1;
+                        r.re = re1;
+                        r.fluctuation = std::sqrt(var / kWindowChecks) / F1;
+                        r.time_averaged = true;
+                        r.converged = true;
+                        break;
+                    }
+                }
+            }
+            if (std::abs(miss) > 1e-3) continue;
         }
         // Steady means the drag has stopped changing and the sphere force balances the body force.
         if (change < s.tolerance && r.balance_error < 1e-3) {
@@ -247,7 +285,8 @@ nlohmann::json DragResult::to_json() const {
                          {"force_lattice", r.force}, {"momentum_balance_error", r.balance_error},
                          {"mach_peak", r.mach_peak}, {"rho_min", r.rho_min}, {"rho_max", r.rho_max},
                          {"voxel_phi", r.voxel_phi}, {"boundary_links", r.links}, {"steps", r.steps},
-                         {"converged", r.converged}, {"wall_s", r.wall_s}});
+                         {"converged", r.converged}, {"time_averaged", r.time_averaged},
+                         {"F_d_fluctuation", r.fluctuation}, {"wall_s", r.wall_s}});
     const double u_si = realisations.empty() ? 0.0 : realisations[0].u_s * sizing.dx_m / sizing.dt_s;
     return {{"array", array_kind_name(spec.kind)}, {"phi", spec.phi}, {"re", re}, {"re_target", spec.re},
             {"F_d", F_d}, {"F_t", F_t}, {"F_d_stderr", F_d_stderr}, {"realisations", int(realisations.size())},

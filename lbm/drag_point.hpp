@@ -29,7 +29,9 @@ struct DragPointSpec {
     double lambda = 3.0 / 16.0;
     std::string boundary = "cli";
     double tau = 0.0;         // 0: chosen by the sizing
-    double mach_max = 0.1;    // design limit on the estimated peak Mach number
+    // Design limit on the estimated peak Mach number: 0.17 is a peak lattice speed of 0.1, the
+    // limit REFERENCE.md §3 gives for an O(Ma^2) error of 1-3 %.
+    double mach_max = 0.17;
     double mach_fail = 0.4;   // a measured peak Mach number above this stops the run
     double tolerance = 1e-5;  // relative change of F_d between checks
     int check_interval = 100;
@@ -65,6 +67,10 @@ struct RealisationResult {
     double voxel_phi = 0;
     long steps = 0;
     bool converged = false;
+    // Converged as a statistically steady flow: F_d and Re are means over the last window of
+    // checks, `fluctuation` the relative standard deviation of F_d within it.
+    bool time_averaged = false;
+    double fluctuation = 0;
     double wall_s = 0;
     int links = 0;
 };

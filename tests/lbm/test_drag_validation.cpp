@@ -132,9 +132,11 @@ TEST(LbmValidation, ConvergenceOrderAndExtrapolation) {
 // Divergence is detected and reported (exit 3) on the unstable side; the stable side converges.
 TEST(LbmValidation, DivergenceDetectedOnBothSides) {
     DragPointSpec s = sc(0.2, 8, "bgk");
-    s.tau = 0.501;
+    // BGK at tau - 1/2 = 5e-4 (the stability map's bottom row, docs/validation/lbm.md); at 1e-3 the
+    // drag-based Re controller reaches steady state (29 700 steps) before BGK's slow growth shows.
+    s.tau = 0.5005;
     s.re = 50;
-    EXPECT_THROW(run_drag_point(s), mlf::SolverError);  // BGK at tau - 1/2 = 1e-3
+    EXPECT_THROW(run_drag_point(s), mlf::SolverError);
     s.collision = "trt";
     const DragResult r = run_drag_point(s);  // the same point with TRT is stable
     EXPECT_TRUE(r.converged);

@@ -50,8 +50,10 @@ TEST(LbmLong, RandomArraysStokesAgainstVanDerHoefAndHillKochLadd) {
     };
     std::vector<Row> rows;
     for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
-        // Fewer realisations where the boxes are large (the scatter is smaller there too).
-        const int K = phi < 0.25 ? 3 : 5, pairs = phi < 0.25 ? 1 : 2;
+        // One 32-sphere configuration scatters by about +-5 % at phi >= 0.3 (docs/validation/lbm.md),
+        // so 12 realisations there put the standard error near 1.5 %, well inside the 5 % goal
+        // (5 gave 3 %, too coarse to test it). Fewer where the boxes are large and the scatter smaller.
+        const int K = phi < 0.25 ? 3 : 12, pairs = phi < 0.25 ? 1 : 2;
         const DragResult a = run_drag_point(random_spec(phi, 12, K));
         const DragResult b = run_drag_point(random_spec(phi, 16, pairs));
         double F12pair = 0;
@@ -81,74 +83,102 @@ TEST(LbmLong, RandomArraysStokesAgainstVanDerHoefAndHillKochLadd) {
     }
 }
 
-// Finite Re on small random arrays (8 spheres, one configuration per phi, d = 10; d = 14 at Re =
-// 300, where tau - 1/2 ~ 3e-3; Re = 10, 30 at phi = 0.1, 10, 100 at 0.3, 10, 100, 300 at 0.5) against BVK 2007 and Tenneti et al. 2011. One 8-sphere
-// configuration carries a Stokes drag up to ~25 % away from the ensemble mean (phi = 0.1 here:
-// 3.00 against van der Hoef's 2.43), so the test compares the Re dependence of the same
-// configuration, F_d(Re)/F_d(Stokes), with each law's F_d(Re)/F_d(0). At Re = 100-300 the two laws
-// differ by 25-55 % (REFERENCE.md §2, a discrepancy not resolved in the literature), so they
-// bracket the answer rather than define it: the ratio must lie inside [min, max] of the two laws'
-// ratios, widened by 10 %. Absolute values are printed too.
-TEST(LbmLong, FiniteReBracketedByBvkAndTenneti) {
+namespace {
+// The configuration of `a` in a box of `box` cells with spheres of `diameter` cells: the same
+// spheres at another resolution (regenerating at the new size would give another configuration,
+// since 1000 Monte Carlo sweeps amplify round-off).
+SphereArray rescaled(const SphereArray& a, double box, double diameter) {
+    SphereArray b = a;
+    const double f = box / a.box;
+    b.box = box;
+    b.diameter = diameter;
+    for (auto& c : b.centres)
+        for (double& x : c) x *= f;
+    return b;
+}
+}  // namespace
+
+// Finite Re. The resolution each point needs is set by stability, not accuracy: at the Mach limit
+// the sizing sets tau - 1/2 = 3 U_s d/Re with U_s ~ (1 - phi), and runs with tau - 1/2 below ~0.012
+// at phi = 0.5 diverge (d = 12 to 24 at Re = 100, docs/validation/lbm.md). So d grows with
+// Re/(1 - phi): d = 24-32 at Re = 100 and 32-64 at Re = 300. One configuration of 8 spheres per phi
+// (seed 2011), its Stokes drag at d = 16 the reference of the ratio F_d(Re)/F_d(0), compared with
+// each law's F_d(Re)/F_d(0): one 8-sphere configuration's Stokes drag can lie 20 % from the
+// ensemble mean, its Re dependence much less.
+static void finite_re_bracketed_by_bvk_and_tenneti(double phi) {
     const auto bvk = mlf::make_drag_law("bvk");
     const auto ten = mlf::make_drag_law("tenneti");
     struct Row {
-        double phi, re, F, F0, re_meas, bvk, ten, bvk0, ten0, d, wall;
+        double phi, re, F, F0, re_meas, bvk, ten, bvk0, ten0, d, tau, wall;
         long steps;
-        bool ok;
+        bool ok, converged;
+    };
+    struct Point {
+        double re, d;
     };
     std::vector<Row> rows;
-    for (const double phi : {0.1, 0.3, 0.5}) {
-        double F0 = NAN;
-        {
-            DragPointSpec s = random_spec(phi, 10, 1, 0.0);
-            s.spheres = 8;
-            s.seed = 2011;
-            F0 = run_drag_point(s).F_d;
-        }
-        // The approach to steady state at small viscosity costs ~1e5 steps per controller
-        // adjustment, so the large boxes (small phi) get the lower Re only.
-        const std::vector<double> res = phi < 0.2 ? std::vector<double>{10, 30}
-                                        : phi < 0.4 ? std::vector<double>{10, 100}
-                                                    : std::vector<double>{10, 100, 300};
-        for (const double re : res) {
-            DragPointSpec s = random_spec(phi, re >= 300 ? 14 : 10, 1, re);
+    {
+        auto spec_at = [&](double re, double d) {
+            DragPointSpec s = random_spec(phi, d, 1, re);
             s.spheres = 8;
             s.seed = 2011;
             s.tolerance = 1e-4;  // relative change of F_d per 100 steps; the comparison is at the 10 % level
-            Row r{phi, re, NAN, F0, NAN, bvk.F_d(phi, re), ten.F_d(phi, re), bvk.F_d(phi, 1e-3), ten.F_d(phi, 1e-3),
-                  s.d, 0, 0, false};
+            s.max_steps = 60000;
+            s.allow_unconverged = true;  // an unsteady flow is reported and fails the row below
+            return s;
+        };
+        const DragPointSpec s0 = spec_at(0.0, 16);
+        const LatticeSizing z0 = size_drag_point(s0);
+        const SphereArray base = make_array(s0, z0, 0);
+        const double F0 = run_realisation(s0, z0, base).F_d;
+        std::printf("phi %.1f Stokes at d = %.2f: F_d %.3f\n", phi, z0.diameter, F0);
+        const std::vector<Point> points = phi < 0.2   ? std::vector<Point>{{10, 10}, {30, 10}, {100, 24}, {300, 32}}
+                                          : phi < 0.4 ? std::vector<Point>{{10, 10}, {100, 24}, {300, 48}}
+                                                      : std::vector<Point>{{10, 10}, {100, 32}, {300, 64}};
+        for (const auto& pt : points) {
+            const DragPointSpec s = spec_at(pt.re, pt.d);
+            Row r{phi, pt.re, NAN, F0, NAN, bvk.F_d(phi, pt.re), ten.F_d(phi, pt.re), bvk.F_d(phi, 1e-3),
+                  ten.F_d(phi, 1e-3), pt.d, NAN, 0, 0, false, false};
             try {
-                const DragResult a = run_drag_point(s);
+                const LatticeSizing z = size_drag_point(s);
+                r.tau = z.tau;
+                const RealisationResult a = run_realisation(s, z, rescaled(base, z.box, z.diameter));
                 r.F = a.F_d;
                 r.re_meas = a.re;
                 r.wall = a.wall_s;
                 r.steps = a.steps;
+                r.converged = a.converged;
                 r.ok = true;
             } catch (const std::exception& e) {
-                std::printf("phi %.1f Re %.0f: %s\n", phi, re, e.what());
+                std::printf("phi %.1f Re %.0f: %s\n", phi, pt.re, e.what());
             }
-            std::printf("phi %.1f Re %.0f: F_d %.3f (Stokes %.3f, ratio %.3f; Re %.2f, %ld steps, %.0f s); BVK %.3f (ratio "
-                        "%.3f), Tenneti %.3f (ratio %.3f)\n",
-                        phi, re, r.F, F0, r.F / F0, r.re_meas, r.steps, r.wall, r.bvk, r.bvk / r.bvk0, r.ten,
-                        r.ten / r.ten0);
+            std::printf("phi %.1f Re %.0f d %.0f tau %.5f: F_d %.3f (Stokes %.3f, ratio %.3f; Re %.2f, %ld steps, %s, %.0f s); "
+                        "BVK %.3f (ratio %.3f), Tenneti %.3f (ratio %.3f)\n",
+                        phi, pt.re, pt.d, r.tau, r.F, F0, r.F / F0, r.re_meas, r.steps,
+                        r.converged ? "converged" : "NOT converged", r.wall, r.bvk, r.bvk / r.bvk0, r.ten, r.ten / r.ten0);
             std::fflush(stdout);
             rows.push_back(r);
         }
     }
-    std::printf("\n| phi | Re | d | F_d (LBM) | F_d(Re)/F_d(0) LBM | BVK 2007 F_d | BVK ratio | Tenneti 2011 F_d | Tenneti ratio | "
-                "ratio inside bracket +-10 %% | steps | wall s |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\n| phi | Re | d | tau | F_d (LBM) | F_d(Re)/F_d(0) LBM | BVK 2007 F_d | BVK ratio | Tenneti 2011 F_d | "
+                "Tenneti ratio | ratio inside bracket +-10 %% | steps | wall s |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     auto inside = [](const Row& r) {
         const double q = r.F / r.F0, qb = r.bvk / r.bvk0, qt = r.ten / r.ten0;
-        return r.ok && q >= 0.9 * std::min(qb, qt) && q <= 1.1 * std::max(qb, qt);
+        return r.ok && r.converged && q >= 0.9 * std::min(qb, qt) && q <= 1.1 * std::max(qb, qt);
     };
     for (const auto& r : rows)
-        std::printf("| %.1f | %.0f | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %ld | %.0f |\n", r.phi, r.re, r.d,
-                    r.F, r.F / r.F0, r.bvk, r.bvk / r.bvk0, r.ten, r.ten / r.ten0, inside(r) ? "yes" : "no", r.steps,
-                    r.wall);
+        std::printf("| %.1f | %.0f | %.0f | %.4f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %ld | %.0f |\n", r.phi,
+                    r.re, r.d, r.tau, r.F, r.F / r.F0, r.bvk, r.bvk / r.bvk0, r.ten, r.ten / r.ten0,
+                    inside(r) ? "yes" : (r.ok && !r.converged ? "unsteady" : "no"), r.steps, r.wall);
     for (const auto& r : rows) {
         EXPECT_TRUE(r.ok) << "phi " << r.phi << " Re " << r.re << " did not run";
+        EXPECT_TRUE(r.converged) << "phi " << r.phi << " Re " << r.re << " did not reach steady state";
         EXPECT_TRUE(inside(r)) << "phi " << r.phi << " Re " << r.re << ": F_d(Re)/F_d(0) = " << r.F / r.F0;
     }
 }
+
+// One test per solid fraction, so the three can run side by side (--gtest_filter).
+TEST(LbmLong, FiniteReBracketedByBvkAndTennetiPhi01) { finite_re_bracketed_by_bvk_and_tenneti(0.1); }
+TEST(LbmLong, FiniteReBracketedByBvkAndTennetiPhi03) { finite_re_bracketed_by_bvk_and_tenneti(0.3); }
+TEST(LbmLong, FiniteReBracketedByBvkAndTennetiPhi05) { finite_re_bracketed_by_bvk_and_tenneti(0.5); }
