@@ -68,6 +68,9 @@ void add_lbm_schema(CaseSchema& schema) {
     t.key("boundary", ValueType::String, "sphere boundary scheme (mlf lbm list)")
         .default_value(std::string("cli"))
         .check([](const CaseValue& v) { return check_registry_name(v, false); });
+    t.key("auto_d", ValueType::Boolean,
+          "at finite Re raise d where the sizing's tau - 1/2 would fall below the measured stable margin (0.012)")
+        .default_value(true);
     t.key("tau", ValueType::Real, "relaxation time; 0 lets the sizing choose").default_value(0.0).min(0.0);
     t.key("mach_max", ValueType::Real, "design limit on the estimated peak Mach number").default_value(0.17).min(0.0, false).max(0.5);
     t.key("tolerance", ValueType::Real, "steady state: relative change of F_d per check").default_value(1e-5).min(0.0, false).max(0.1);
@@ -110,6 +113,7 @@ CampaignSettings campaign_settings_from_case(const CaseTable& c) {
     b.mu_gas = c.real("mu_gas");
     b.particle_diameter = c.real("particle_diameter");
     s.table = c.string("table");
+    s.auto_d = c.boolean("auto_d");
     // Size every point now, so a bad combination fails before any work starts.
     for (const auto& a : s.arrays)
         for (double phi : s.phi)
@@ -192,11 +196,17 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
                     p.phi = phi;
                     p.re = re;
                     p.d = d;
+                    if (s.auto_d && stable_resolution(p) > d) {
+                        p.d = std::ceil(stable_resolution(p));
+                        m.add_warning(fmt::format("lbm: point {}: d raised from {} to {} so that tau - 1/2 >= {} "
+                                                  "(stability at Re = {}; [lbm] auto_d = false keeps d)",
+                                                  key, d, p.d, kStableTauMargin, re));
+                    }
                     const DragResult r = run_drag_point(p);
                     if (!r.converged) m.add_warning(fmt::format("lbm: point {} did not reach steady state", key));
                     rows.push_back({{"key", key}, {"array", a}, {"phi", phi}, {"re", r.re}, {"re_target", re},
                                     {"F_d", r.F_d}, {"F_t", r.F_t}, {"F_d_stderr", r.F_d_stderr},
-                                    {"realisations", double(r.realisations.size())}, {"d", d}, {"tau", r.sizing.tau},
+                                    {"realisations", double(r.realisations.size())}, {"d", p.d}, {"tau", r.sizing.tau},
                                     {"steps", double(r.steps)}, {"converged", r.converged ? 1.0 : 0.0},
                                     {"wall_s", r.wall_s}, {"box", double(r.sizing.box)}, {"detail", r.to_json()}});
                     write_file_atomic(checkpoint, rows.dump(1) + "\n");

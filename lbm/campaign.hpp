@@ -18,6 +18,7 @@ struct CampaignSettings {
     std::vector<double> phi, re{0.0}, d{16.0};
     DragPointSpec base;  // everything except kind, phi, re, d
     std::string table = "drag_table";
+    bool auto_d = true;  // raise d at finite Re to the stable margin (stable_resolution)
 };
 
 // Adds the [lbm] table to a case schema (called from workflows/case_schema.cpp).

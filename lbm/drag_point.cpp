@@ -91,6 +91,13 @@ LatticeSizing size_drag_point(const DragPointSpec& s) {
     return z;
 }
 
+double stable_resolution(const DragPointSpec& s) {
+    if (s.re <= 0 || s.tau > 0) return 0.0;
+    // At the Mach limit U_s = u_max, so tau - 1/2 = 3 nu = 3 u_max d/Re.
+    const double u_max = s.mach_max * (1.0 - s.phi) * kCs / 3.0;
+    return kStableTauMargin * s.re / (3.0 * u_max);
+}
+
 nlohmann::json LatticeSizing::to_json() const {
     return {{"box", box}, {"spheres", spheres}, {"diameter_cells", diameter}, {"tau", tau}, {"nu_lattice", nu},
             {"u_target_lattice", u_target}, {"force_lattice", force}, {"mach_estimate", mach_estimate},
@@ -125,11 +132,7 @@ StepMeasure average(const StepMeasure& a, const StepMeasure& b) {
     return m;
 }
 
-// Stability, measured (docs/validation/lbm.md): random arrays at phi = 0.3-0.5 ran with
-// tau - 1/2 >= 0.012 and diverged below it at d = 12-24, so the message names the d that
-// reaches that margin at the same Re and Mach limit (tau - 1/2 grows linearly with d there).
-constexpr double kStableTauMargin = 0.012;
-
+// The message names the d that reaches the stable margin at the same Re and Mach limit.
 [[noreturn]] void diverged(const std::string& what, long step, const DragPointSpec& s, const LatticeSizing& z) {
     std::string hint;
     if (s.re > 0 && z.tau - 0.5 < kStableTauMargin)

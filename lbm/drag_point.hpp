@@ -57,6 +57,11 @@ struct LatticeSizing {
 };
 
 LatticeSizing size_drag_point(const DragPointSpec& spec);
+// The smallest cells per diameter at which the sizing's tau - 1/2 (set by Re and the Mach limit)
+// reaches kStableTauMargin, the margin at which random arrays at phi = 0.3-0.5 ran stably
+// (docs/validation/lbm.md, "Finite Re"); 0 for Stokes flow or a given tau.
+inline constexpr double kStableTauMargin = 0.012;
+double stable_resolution(const DragPointSpec& spec);
 // Throws InputError naming the bad value (phi range, d, spheres, ...).
 void check_drag_point(const DragPointSpec& spec);
 

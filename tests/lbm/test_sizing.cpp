@@ -61,3 +61,21 @@ TEST(Sizing, RandomBox) {
     EXPECT_EQ(z.spheres, 20);
     EXPECT_NEAR(z.spheres * M_PI * std::pow(z.diameter, 3) / 6 / std::pow(z.box, 3), 0.3, 1e-12);
 }
+
+// The resolution stable_resolution() names reaches the stable tau margin at the Mach limit (the
+// box rounding moves the diameter by under one cell), and half of it does not.
+TEST(Sizing, StableResolutionReachesTheTauMargin) {
+    DragPointSpec s;
+    s.kind = ArrayKind::Random;
+    s.spheres = 8;
+    s.phi = 0.5;
+    s.re = 100;
+    const double d = stable_resolution(s);
+    EXPECT_NEAR(d, kStableTauMargin * 100 / (3 * s.mach_max * 0.5 * std::sqrt(1.0 / 3.0) / 3), 1e-9);
+    s.d = std::ceil(d) + 1;
+    EXPECT_GE(size_drag_point(s).tau - 0.5, kStableTauMargin);
+    s.d = 0.5 * d;
+    EXPECT_LT(size_drag_point(s).tau - 0.5, kStableTauMargin);
+    s.re = 0;
+    EXPECT_EQ(stable_resolution(s), 0.0);
+}
