@@ -107,7 +107,22 @@ nlohmann::json LatticeSizing::to_json() const {
 SphereArray make_array(const DragPointSpec& s, const LatticeSizing& z, int realisation) {
     SphereArray a;
     if (s.kind == ArrayKind::Random) {
-        a = make_random_array(z.spheres, z.box, z.diameter, s.seed + std::uint64_t(realisation));
+        // Near phi = 0.6 the compaction of a small box occasionally jams short of the target (one
+        // seed in ~60 of 32 spheres). Such a configuration is redrawn from a seed outside the
+        // realisation sequence; the retry is logged, so the run states which seed it used.
+        const std::uint64_t seed = s.seed + std::uint64_t(realisation);
+        constexpr int kAttempts = 4;
+        for (int attempt = 0;; ++attempt) {
+            const std::uint64_t k = attempt == 0 ? seed : seed + 1000003ULL * std::uint64_t(attempt);
+            try {
+                a = make_random_array(z.spheres, z.box, z.diameter, k);
+                break;
+            } catch (const SolverError& e) {
+                if (attempt + 1 == kAttempts) throw;
+                spdlog::warn("lbm: realisation {} (seed {}): {}; redrawn with seed {}", realisation, k, e.what(),
+                             seed + 1000003ULL * std::uint64_t(attempt + 1));
+            }
+        }
     } else {
         // Off a cell centre by origin_shift, so no lattice plane is a symmetry plane of the surface.
         const double c = 0.5 * std::floor(double(z.box) / s.unit_cells);

@@ -148,6 +148,9 @@ static void finite_re_bracketed_by_bvk_and_tenneti(double phi) {
                 r.wall = a.wall_s;
                 r.steps = a.steps;
                 r.converged = a.converged;
+                if (a.time_averaged)
+                    std::printf("phi %.1f Re %.0f: statistically steady, F_d the mean of the last window (fluctuation %.2f %%)\n",
+                                phi, pt.re, 100 * a.fluctuation);
                 r.ok = true;
             } catch (const std::exception& e) {
                 std::printf("phi %.1f Re %.0f: %s\n", phi, pt.re, e.what());

@@ -45,7 +45,7 @@ def stability(exe, out_dir):
         for tau in [0.5005, 0.501, 0.502, 0.505, 0.51, 0.52, 0.55, 0.6]:
             for re in [1, 10, 30, 100, 300]:
                 rc, r = run(exe, ["--array", "sc", "--phi", "0.2", "--d", "8", "--re", str(re), "--tau", str(tau),
-                                  "--collision", coll, "--max-steps", "20000", "--allow-unconverged",
+                                  "--collision", coll, "--max-steps", "100000", "--allow-unconverged",
                                   "--mach-max", "0.3"])
                 status = {0: "stable", 3: "diverged", 2: "rejected"}.get(rc, f"exit{rc}")
                 rows.append({"collision": coll, "tau": tau, "re": re, "status": status,
