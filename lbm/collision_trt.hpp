@@ -100,11 +100,27 @@ inline constexpr auto kPairs = std::integer_sequence<int, 1, 2, 3, 4, 5, 6, 7, 8
     return m;
 }
 
-// The same on kVec cells at once: f[i] holds population i of the kVec cells.
-inline constexpr int kVec = 4;
-using VecD = double __attribute__((vector_size(kVec * sizeof(double))));
-[[gnu::always_inline]] inline void collide_two_rate(VecD* f, double gx, double gy, double gz, double wp, double wm,
-                                                    VecD& rho, VecD& ux, VecD& uy, VecD& uz) {
+// The same on several cells at once, for a GCC vector type V of doubles: f[i] holds population i
+// of the cells. The sweep takes 8 cells (one AVX-512 register) where a run allows and 4 for
+// the remainder.
+// (Explicit types: GCC drops vector_size on an alias template with a dependent size.)
+using VecD4 = double __attribute__((vector_size(4 * sizeof(double))));
+using VecD8 = double __attribute__((vector_size(8 * sizeof(double))));
+template <int Lanes>
+struct VecOfLanes;
+template <>
+struct VecOfLanes<4> {
+    using type = VecD4;
+};
+template <>
+struct VecOfLanes<8> {
+    using type = VecD8;
+};
+template <int Lanes>
+using VecOf = typename VecOfLanes<Lanes>::type;
+template <class V>
+[[gnu::always_inline]] inline void collide_two_rate(V* f, double gx, double gy, double gz, double wp, double wm,
+                                                    V& rho, V& ux, V& uy, V& uz) {
     detail::collide_two_rate(f, gx, gy, gz, wp, wm, rho, ux, uy, uz, detail::kPairs);
 }
 

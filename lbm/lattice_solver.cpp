@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace mlf::lbm {
 
@@ -115,10 +116,10 @@ template <class Op>
 concept TwoRate = requires(const Op& op) { op.rate_plus(); };
 
 // The interior x0 <= x < x1 of a fluid run (no wrap-around). Two-rate operators (TRT, BGK) take
-// kVec cells at a time with GCC vector types: population i of kVec neighbouring cells is one
+// 8 cells at a time with GCC vector types, then 4: population i of neighbouring cells is one
 // unaligned vector load from the read stream of direction i and one store to its write stream;
 // `shift` = 1 on odd steps offsets the read stream by -c_i,x and the write stream by +c_i,x. The
-// remaining cells (fewer than kVec) and other operators go cell by cell.
+// remaining cells (fewer than 4) and other operators go cell by cell.
 template <class Op, bool Measure>
 inline void interior_run(const Op& op, double* const* src, double* const* dst, int shift, int x0, int x1, double gx,
                          double gy, double gz, SweepSums& acc) {
@@ -131,19 +132,22 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
             rd[i] = src[i] - shift * kCx[i];
             wr[i] = dst[i] + shift * kCx[i];
         }
-        for (; x + kVec <= x1; x += kVec) {
-            VecD F[kQ];  // fully unrolled loops keep F in registers (32 with AVX-512VL)
+        // `lanes` cells from x: one unaligned vector load per read stream, the collision, one
+        // store per write stream.
+        auto cells = [&]<int lanes>(std::integral_constant<int, lanes>) {
+            using V = VecOf<lanes>;
+            V F[kQ];  // fully unrolled loops keep F in registers (32 with AVX-512VL)
 #pragma GCC unroll 19
             for (int i = 0; i < kQ; ++i) {
                 __builtin_prefetch(rd[i] + x + kPrefetch);
-                std::memcpy(&F[i], rd[i] + x, sizeof(VecD));
+                std::memcpy(&F[i], rd[i] + x, sizeof(V));
             }
-            VecD rho, ux, uy, uz;
+            V rho, ux, uy, uz;
             collide_two_rate(F, gx, gy, gz, wp, wm, rho, ux, uy, uz);
 #pragma GCC unroll 19
-            for (int i = 0; i < kQ; ++i) std::memcpy(wr[i] + x, &F[i], sizeof(VecD));
+            for (int i = 0; i < kQ; ++i) std::memcpy(wr[i] + x, &F[i], sizeof(V));
             if constexpr (Measure) {
-                for (int b = 0; b < kVec; ++b) {
+                for (int b = 0; b < lanes; ++b) {
                     acc.sx += ux[b];
                     acc.sy += uy[b];
                     acc.sz += uz[b];
@@ -154,7 +158,10 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
                     acc.u2m = std::max(acc.u2m, u2 == u2 ? u2 : std::numeric_limits<double>::infinity());
                 }
             }
-        }
+            x += lanes;
+        };
+        while (x + 8 <= x1) cells(std::integral_constant<int, 8>{});
+        if (x + 4 <= x1) cells(std::integral_constant<int, 4>{});
     }
     std::int64_t ro[kQ], wo[kQ];
     for (; x < x1; ++x) {
@@ -170,7 +177,7 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
 
 // The fused stream-collide sweep over the fluid runs of every row (spans_, an OpenMP static
 // schedule): no solid test and no branch per cell; the 19 read and 19 write streams of a row are
-// unit-stride in x, so the interior of a run goes kVec cells per vector operation
+// unit-stride in x, so the interior of a run goes 8 or 4 cells per vector operation
 // (interior_run); only cells at x = 0 and x = n-1 (whose neighbours wrap) take the scalar path. Even step: read slot i of the cell, write slot opposite(i) of the cell. Odd step:
 // read slot opposite(i) of x - c_i, write slot i of x + c_i. Different cells never touch the same
 // slot, so the loop carries no dependence.
