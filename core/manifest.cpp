@@ -26,12 +26,12 @@ Manifest::Manifest(std::filesystem::path run_dir, std::string command) : run_dir
 void Manifest::set_case(const nlohmann::json& resolved_case) { json_["case"] = resolved_case; }
 void Manifest::set_derived(const std::string& key, const nlohmann::json& value) { json_["derived"][key] = value; }
 void Manifest::add_wall_time(const std::string& stage, double seconds) { json_["wall_times_s"][stage] = seconds; }
-void Manifest::add_warning(const std::string& message) {
-    spdlog::warn("{}", message);
+void Manifest::add_warning(const std::string& message, bool log) {
+    if (log) spdlog::warn("{}", message);
     json_["warnings"].push_back(message);
 }
-void Manifest::add_choice(const std::string& what, const std::string& choice, const std::string& reason) {
-    spdlog::info("model choice: {} = {} ({})", what, choice, reason);
+void Manifest::add_choice(const std::string& what, const std::string& choice, const std::string& reason, bool log) {
+    if (log) spdlog::info("model choice: {} = {} ({})", what, choice, reason);
     for (auto& c : json_["model_choices"])
         if (c["what"] == what) {
             c["choice"] = choice, c["reason"] = reason;

@@ -23,11 +23,12 @@ public:
     void set_case(const nlohmann::json& resolved_case);
     void set_derived(const std::string& key, const nlohmann::json& value);
     void add_wall_time(const std::string& stage, double seconds);
-    void add_warning(const std::string& message);  // also logged
+    // Also logged unless `log` is false (a record merged from a stage that logged it already).
+    void add_warning(const std::string& message, bool log = true);
     // A modelling decision the program took for the user (DESIGN.md §6: a scene gets no more model
     // than it needs): what was decided, the choice and why; the case key that overrides it belongs
     // in the reason. Logged, and listed under "model_choices" (one entry per `what`).
-    void add_choice(const std::string& what, const std::string& choice, const std::string& reason);
+    void add_choice(const std::string& what, const std::string& choice, const std::string& reason, bool log = true);
     void add_file(const std::string& relative, const std::string& description = {});
     const nlohmann::json& json() const { return json_; }
     void save() const;

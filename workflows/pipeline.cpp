@@ -156,13 +156,16 @@ nlohmann::json saved_stage_manifest(const std::filesystem::path& dir) {
     }
 }
 
-// A stage's warnings and model choices join the run's manifest (and so the report).
-void merge_stage_record(Manifest& manifest, const std::string& stage, const nlohmann::json& stage_json) {
+// A stage's warnings and model choices join the run's manifest (and so the report). A stage that
+// ran has logged them already; a cached one logs them here, once.
+void merge_stage_record(Manifest& manifest, const std::string& stage, const nlohmann::json& stage_json, bool log) {
     for (const auto& w : stage_json.value("warnings", nlohmann::json::array()))
         manifest.add_warning(w.get<std::string>().rfind(stage + ":", 0) == 0 ? w.get<std::string>()
-                                                                           : stage + ": " + w.get<std::string>());
+                                                                           : stage + ": " + w.get<std::string>(),
+                             log);
     for (const auto& ch : stage_json.value("model_choices", nlohmann::json::array()))
-        manifest.add_choice(ch["what"].get<std::string>(), ch["choice"].get<std::string>(), ch["reason"].get<std::string>());
+        manifest.add_choice(ch["what"].get<std::string>(), ch["choice"].get<std::string>(), ch["reason"].get<std::string>(),
+                            log);
 }
 
 }  // namespace
@@ -194,7 +197,7 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
             outcome.cached = true;
             spdlog::info("stage {}: cached result is current ({}), not recomputed", stage->table, outcome.hash);
             manifest.add_file(stage->table + "/stage.json", "cached stage record");
-            merge_stage_record(manifest, stage->table, saved_stage_manifest(cache.stage_dir(stage->table)));
+            merge_stage_record(manifest, stage->table, saved_stage_manifest(cache.stage_dir(stage->table)), true);
             outcomes.push_back(outcome);
             continue;
         }
@@ -214,7 +217,7 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
             files.push_back(f["path"].get<std::string>());
             manifest.add_file(stage->table + "/" + files.back(), f.value("description", ""));
         }
-        merge_stage_record(manifest, stage->table, stage_manifest.json());
+        merge_stage_record(manifest, stage->table, stage_manifest.json(), false);
         cache.mark_complete(stage->table, outcome.hash, files, outcome.wall_s);
         if (stage->table == "dpm") check_visited_range(c, cache.stage_dir("dpm") / "manifest.json", manifest);
         manifest.add_wall_time(stage->table, outcome.wall_s);
