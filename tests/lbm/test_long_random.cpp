@@ -101,7 +101,8 @@ SphereArray rescaled(const SphereArray& a, double box, double diameter) {
 // Finite Re. The resolution each point needs is set by stability, not accuracy: at the Mach limit
 // the sizing sets tau - 1/2 = 3 U_s d/Re with U_s ~ (1 - phi), and runs with tau - 1/2 below ~0.012
 // at phi = 0.5 diverge (d = 12 to 24 at Re = 100, docs/validation/lbm.md). So d grows with
-// Re/(1 - phi): d = 24-32 at Re = 100 and 32-64 at Re = 300. One configuration of 8 spheres per phi
+// Re/(1 - phi): d = 24-32 at Re = 100 and 32-64 at Re = 300; at phi = 0.3 and 0.5 Re = 100 runs at
+// 1.5 d as well, the resolution dependence at finite Re. One configuration of 8 spheres per phi
 // (seed 2011), its Stokes drag at d = 16 the reference of the ratio F_d(Re)/F_d(0), compared with
 // each law's F_d(Re)/F_d(0): one 8-sphere configuration's Stokes drag can lie 20 % from the
 // ensemble mean, its Re dependence much less.
@@ -133,8 +134,8 @@ static void finite_re_bracketed_by_bvk_and_tenneti(double phi) {
         const double F0 = run_realisation(s0, z0, base).F_d;
         std::printf("phi %.1f Stokes at d = %.2f: F_d %.3f\n", phi, z0.diameter, F0);
         const std::vector<Point> points = phi < 0.2   ? std::vector<Point>{{10, 10}, {30, 10}, {100, 24}, {300, 32}}
-                                          : phi < 0.4 ? std::vector<Point>{{10, 10}, {100, 24}, {300, 48}}
-                                                      : std::vector<Point>{{10, 10}, {100, 32}, {300, 64}};
+                                          : phi < 0.4 ? std::vector<Point>{{10, 10}, {100, 24}, {100, 36}, {300, 48}}
+                                                      : std::vector<Point>{{10, 10}, {100, 32}, {100, 48}, {300, 64}};
         for (const auto& pt : points) {
             const DragPointSpec s = spec_at(pt.re, pt.d);
             Row r{phi, pt.re, NAN, F0, NAN, bvk.F_d(phi, pt.re), ten.F_d(phi, pt.re), bvk.F_d(phi, 1e-3),
