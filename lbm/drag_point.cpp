@@ -110,17 +110,18 @@ SphereArray make_array(const DragPointSpec& s, const LatticeSizing& z, int reali
         // Near phi = 0.6 the compaction of a small box occasionally jams short of the target (one
         // seed in ~60 of 32 spheres). Such a configuration is redrawn from a seed outside the
         // realisation sequence; the retry is logged, so the run states which seed it used.
-        const std::uint64_t seed = s.seed + std::uint64_t(realisation);
         constexpr int kAttempts = 4;
+        const auto seed_of = [&](int attempt) {
+            return s.seed + std::uint64_t(realisation) + 1000003ULL * std::uint64_t(attempt);
+        };
         for (int attempt = 0;; ++attempt) {
-            const std::uint64_t k = attempt == 0 ? seed : seed + 1000003ULL * std::uint64_t(attempt);
             try {
-                a = make_random_array(z.spheres, z.box, z.diameter, k);
+                a = make_random_array(z.spheres, z.box, z.diameter, seed_of(attempt));
                 break;
             } catch (const SolverError& e) {
                 if (attempt + 1 == kAttempts) throw;
-                spdlog::warn("lbm: realisation {} (seed {}): {}; redrawn with seed {}", realisation, k, e.what(),
-                             seed + 1000003ULL * std::uint64_t(attempt + 1));
+                spdlog::warn("lbm: realisation {} (seed {}): {}; redrawn with seed {}", realisation, seed_of(attempt),
+                             e.what(), seed_of(attempt + 1));
             }
         }
     } else {
@@ -146,6 +147,33 @@ StepMeasure average(const StepMeasure& a, const StepMeasure& b) {
         for (int k = 0; k < 3; ++k) m.force[s][k] = 0.5 * (a.force[s][k] + b.force[s][k]);
     return m;
 }
+
+// F_d and Re at the checks near the target Re. A statistically steady flow (unsteady wakes at
+// Re >~ 100) is one whose F_d means over the last two windows of kChecks agree to `tolerance`.
+class SteadyWindow {
+public:
+    static constexpr std::size_t kChecks = 20;
+    void add(double F_d, double re) { values_.push_back({F_d, re}); }
+    bool steady(double tolerance) const {
+        return values_.size() >= 2 * kChecks && std::abs(mean(1, 0) - mean(2, 0)) < tolerance * mean(1, 0);
+    }
+    double F_d() const { return mean(1, 0); }
+    double re() const { return mean(1, 1); }
+    double fluctuation() const {  // relative standard deviation of F_d in the last window
+        double var = 0;
+        for (std::size_t j = values_.size() - kChecks; j < values_.size(); ++j) var += std::pow(values_[j][0] - F_d(), 2);
+        return std::sqrt(var / kChecks) / F_d();
+    }
+
+private:
+    double mean(std::size_t windows_back, int k) const {  // 1: the last window, 2: the one before
+        double sum = 0;
+        const std::size_t from = values_.size() - windows_back * kChecks;
+        for (std::size_t j = from; j < from + kChecks; ++j) sum += values_[j][std::size_t(k)];
+        return sum / kChecks;
+    }
+    std::vector<std::array<double, 2>> values_;
+};
 
 // The message names the d that reaches the stable margin at the same Re and Mach limit.
 [[noreturn]] void diverged(const std::string& what, long step, const DragPointSpec& s, const LatticeSizing& z) {
@@ -173,8 +201,7 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
     const double cells = double(geo.cells());
     const bool target_re = s.re > 0;
     double F_prev = 0;
-    constexpr std::size_t kWindowChecks = 20;
-    std::vector<std::array<double, 2>> window;  // (F_d, Re) at checks near the target Re
+    SteadyWindow window;
     while (solver.steps() < s.max_steps) {
         solver.advance(s.check_interval - 2);
         // Two consecutive steps (one even, one odd): the AA-pattern steady state may carry a
@@ -220,26 +247,14 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
             // A statistically steady flow (unsteady wakes at Re >~ 100): the means of F_d over two
             // consecutive windows agree to 10 x tolerance and Re is on target on average.
             if (std::abs(miss) < 2e-2) {
-                window.push_back({r.F_d, r.re});
-                if (window.size() >= 2 * kWindowChecks) {
-                    const auto mean = [&](std::size_t from, int k) {
-                        double sum = 0;
-                        for (std::size_t j = from; j < from + kWindowChecks; ++j) sum += k ? window[j][1] : window[j][0];
-                        return sum / kWindowChecks;
-                    };
-                    const std::size_t n = window.size();
-                    const double F1 = mean(n - kWindowChecks, 0), F0 = mean(n - 2 * kWindowChecks, 0);
-                    const double re1 = mean(n - kWindowChecks, 1);
-                    if (std::abs(F1 - F0) < 10 * s.tolerance * F1 && std::abs(re1 / s.re - 1) < 2e-3) {
-                        double var = 0;
-                        for (std::size_t j = n - kWindowChecks; j < n; ++j) var += std::pow(window[j][0] - F1, 2);
-                        r.F_d = F1;
-                        r.re = re1;
-                        r.fluctuation = std::sqrt(var / kWindowChecks) / F1;
-                        r.time_averaged = true;
-                        r.converged = true;
-                        break;
-                    }
+                window.add(r.F_d, r.re);
+                if (window.steady(10 * s.tolerance) && std::abs(window.re() / s.re - 1) < 2e-3) {
+                    r.F_d = window.F_d();
+                    r.re = window.re();
+                    r.fluctuation = window.fluctuation();
+                    r.time_averaged = true;
+                    r.converged = true;
+                    break;
                 }
             }
             if (std::abs(miss) > 1e-3) continue;
