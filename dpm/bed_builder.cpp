@@ -13,8 +13,13 @@ namespace mlf::dpm {
 void fill_lattice(DemSystem& system, const LatticeFill& f) {
     const Species& s = system.species().at(f.species);
     const double pitch = f.spacing * s.diameter;
+    const double dz = f.staggered ? pitch * std::sqrt(3.0) / 2.0 : pitch;
     long n[3];
     for (int a = 0; a < 3; ++a) n[a] = static_cast<long>(std::floor((f.hi[a] - f.lo[a]) / pitch));
+    if (f.staggered) {
+        n[0] = static_cast<long>(std::floor((f.hi[0] - f.lo[0]) / pitch - 0.5));
+        n[2] = static_cast<long>(std::floor(((f.hi[2] - f.lo[2]) - pitch) / dz)) + 1;
+    }
     if (n[0] < 1 || n[1] < 1 || n[0] * n[1] * n[2] < f.count)
         throw InputError(fmt::format("dpm: {} particles of d = {} m do not fit in the fill region (room for {})",
                                      f.count, s.diameter, std::max(0L, n[0] * n[1] * n[2])));
@@ -26,9 +31,10 @@ void fill_lattice(DemSystem& system, const LatticeFill& f) {
     for (long k = 0; k < n[2] && placed < f.count; ++k)
         for (long j = 0; j < n[1] && placed < f.count; ++j)
             for (long i = 0; i < n[0] && placed < f.count; ++i, ++placed) {
-                const double x = f.lo[0] + (0.5 + i) * pitch + jit * u(rng);
+                const double shift = f.staggered && k % 2 == 1 ? 0.5 * pitch : 0.0;
+                const double x = f.lo[0] + (0.5 + i) * pitch + shift + jit * u(rng);
                 const double y = f.lo[1] + (0.5 + j) * pitch + jit * u(rng);
-                const double z = f.lo[2] + (0.5 + k) * pitch + jit * u(rng);
+                const double z = f.lo[2] + 0.5 * pitch + k * dz + jit * u(rng);
                 system.particles().add(s, f.species, x, y, z);
             }
     // Re-number ids after any particles already present.

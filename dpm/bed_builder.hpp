@@ -15,6 +15,10 @@ struct LatticeFill {
     int species = 0;
     double spacing = 1.1;  // lattice pitch / d
     double jitter = 0.04;  // random offset amplitude / d
+    // Staggered: every other x row of a layer shifted by half a pitch and the layers √3/2 pitch
+    // apart, a triangular lattice in x–z (φ ≈ 0.47 at pitch 1.02 d in a pseudo-2D box) that
+    // needs a much shorter fall to settle than the simple cubic one (φ ≈ 0.39 at 1.1 d).
+    bool staggered = false;
     std::uint64_t seed = 1;
 };
 

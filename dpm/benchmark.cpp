@@ -1,9 +1,19 @@
 #include "dpm/benchmark.hpp"
 
+#include <cmath>
+#include <cstdlib>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
 #include "closures/drag_law.hpp"
+#include "core/errors.hpp"
 #include "core/timer.hpp"
 #include "dpm/bed_builder.hpp"
 #include "dpm/cfd_dem.hpp"
@@ -16,6 +26,204 @@ std::vector<Species> glass() { return {Species{"glass", 2.5e-3, 2526.0, 0}}; }
 ContactTable glass_table(const std::vector<Species>& s) {
     MaterialPairParams p{1e4, 0.9, 2.0 / 7.0, 0.5, 0.1};
     return ContactTable(s, {"glass"}, {{{"glass", "glass"}, p}, {{"glass", "wall"}, p}}, ContactEnd::Overlap);
+}
+
+// The seed-scale packed bed (dpm/benchmark.hpp): materials and box.
+constexpr double kPackedKn = 7000.0, kPackedMu = 0.1;
+const std::array<double, 3> kPackedBox{0.15, 0.015, 0.45};
+
+ContactTable packed_table(const std::vector<Species>& s, double e_n) {
+    MaterialPairParams p{kPackedKn, e_n, 2.0 / 7.0, 0.5, kPackedMu};
+    return ContactTable(s, {"glass"}, {{{"glass", "glass"}, p}, {{"glass", "wall"}, p}}, ContactEnd::Overlap);
+}
+
+DemSettings packed_settings(int threads) {
+    DemSettings s;
+    s.box_hi = kPackedBox;
+    s.dt_fraction = 0.05;
+    s.threads = threads;
+    return s;
+}
+
+// Settles the bed: a staggered lattice start (pitch 1.02 d, 157 mm tall for 20 350 spheres)
+// collapses under 4 g with e_n = 0.3 until the kinetic energy per particle is below 10⁻³ m g d
+// (the static overlaps under 4 g stay below 0.3 % of d at k_n = 7000 N/m; the restart at 1 g
+// relaxes them). Returns the particles at rest and the simulated settling time.
+Particles settle_packed_bed(long particles, int threads, double& settle_time, long& settle_steps) {
+    auto species = glass();
+    DemSettings s = packed_settings(threads);
+    s.max_overlap_fraction = 0.1;
+    s.gravity = {0.0, 0.0, -4.0 * 9.81};
+    DemSystem sys(species, packed_table(species, 0.3), s);
+    LatticeFill fill;
+    fill.staggered = true;
+    fill.spacing = 1.02;
+    fill.jitter = 0.004;
+    fill.lo = {0, 0, 0};
+    fill.hi = kPackedBox;
+    fill.count = particles;
+    fill.seed = 1;
+    fill_lattice(sys, fill);
+    sys.initialise();
+    const double m = species[0].mass(), threshold = 1e-3 * m * 9.81 * species[0].diameter;
+    spdlog::debug("bench dpm: settling {} spheres from a staggered lattice", particles);
+    const long chunk = 1000;
+    const double max_time = 3.0;
+    double ke = 0.0;
+    while (true) {
+        sys.run(chunk);
+        ke = kinetic_energy(sys.particles()) / static_cast<double>(particles);
+        spdlog::debug("bench dpm: settling, t = {:.3f} s, KE/particle {:.3g} J", sys.time(), ke);
+        if (sys.time() > 0.05 && ke < threshold) break;
+        if (sys.time() > max_time)
+            throw SolverError(fmt::format("bench dpm: the packed bed did not settle in {} s (kinetic energy per "
+                                          "particle {:.3g} J, threshold {:.3g} J)",
+                                          max_time, ke, threshold));
+    }
+    settle_time = sys.time();
+    settle_steps = sys.counters().steps;
+    spdlog::info("bench dpm: packed bed settled after {:.3f} s simulated ({} steps), KE/particle {:.3g} J", settle_time,
+                 settle_steps, ke);
+    Particles p = sys.particles();
+    for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) std::fill(v->begin(), v->end(), 0.0);
+    return p;
+}
+
+// Pair contacts (each counted for both partners) and wall contacts per particle.
+void count_contacts(const DemSystem& sys, double& pair_per_particle, double& wall_per_particle) {
+    const Particles& p = sys.particles();
+    auto& list = const_cast<DemSystem&>(sys).neighbor_list();
+    const auto& off = list.offsets();
+    const auto& nb = list.neighbors();
+    long pairs = 0, walls = 0;
+    for (std::size_t a = 0; a + 1 < off.size(); ++a)
+        for (std::uint32_t e = off[a]; e < off[a + 1]; ++e) {
+            const std::uint32_t b = nb[e];
+            const double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+            const double sum = p.radius[a] + p.radius[b];
+            if (rx * rx + ry * ry + rz * rz < sum * sum) ++pairs;
+        }
+    const auto& lo = sys.settings().box_lo;
+    const auto& hi = sys.settings().box_hi;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+        for (int a = 0; a < 3; ++a) {
+            if (pos[a] - lo[a] < p.radius[i]) ++walls;
+            if (hi[a] - pos[a] < p.radius[i]) ++walls;
+        }
+    }
+    const double n = static_cast<double>(p.size());
+    pair_per_particle = 2.0 * pairs / n;
+    wall_per_particle = walls / n;
+}
+
+// Bytes of the DEM state per particle: particle arrays, neighbour list with its histories, wall
+// histories (capacities, so what the process holds).
+double dem_bytes_per_particle(DemSystem& sys) {
+    const Particles& p = sys.particles();
+    std::size_t b = 0;
+    for (const auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty,
+                          &p.tz, &p.ex, &p.ey, &p.ez, &p.radius, &p.inv_mass, &p.inv_inertia})
+        b += v->capacity() * sizeof(double);
+    b += p.species.capacity() * sizeof(std::int32_t) + p.id.capacity() * sizeof(std::int64_t);
+    auto& list = sys.neighbor_list();
+    b += list.offsets().capacity() * sizeof(std::uint32_t) + list.neighbors().capacity() * sizeof(std::uint32_t);
+    b += list.history().capacity() * sizeof(double);
+    b += sys.wall_history().capacity() * sizeof(double);
+    return static_cast<double>(b) / static_cast<double>(p.size());
+}
+
+// LIGGGHTS data file (atom_style granular: id type diameter density x y z) of a settled bed.
+void write_liggghts_data(const Particles& p, const Species& s, const std::filesystem::path& path) {
+    const auto tmp = std::filesystem::path(path.string() + ".tmp");
+    {
+        std::ofstream f(tmp);
+        if (!f) throw std::runtime_error(fmt::format("bench dpm: cannot write {}: {}", path.string(), std::strerror(errno)));
+        f << "settled seed-scale bed written by mlf bench dpm\n\n" << p.size() << " atoms\n1 atom types\n\n";
+        f << fmt::format("0 {} xlo xhi\n0 {} ylo yhi\n0 {} zlo zhi\n\nAtoms\n\n", kPackedBox[0], kPackedBox[1],
+                         kPackedBox[2]);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            f << fmt::format("{} 1 {} {} {:.17g} {:.17g} {:.17g}\n", i + 1, s.diameter, s.density, p.x[i], p.y[i],
+                             p.z[i]);
+        if (!f.flush()) throw std::runtime_error(fmt::format("bench dpm: writing {} failed: {}", path.string(), std::strerror(errno)));
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+// Reads back a data file of write_liggghts_data (positions of `particles` spheres at rest); returns
+// false when the file is absent or does not hold that many atoms.
+bool read_liggghts_data(const std::filesystem::path& path, long particles, Particles& p) {
+    std::ifstream f(path);
+    if (!f) return false;
+    std::string line;
+    long atoms = -1;
+    while (std::getline(f, line)) {
+        if (line.find(" atoms") != std::string::npos) atoms = std::stol(line);
+        if (line == "Atoms") break;
+    }
+    if (atoms != particles) return false;
+    const Species s = glass()[0];
+    long id = 0, type = 0;
+    double d = 0, rho = 0, x = 0, y = 0, z = 0;
+    while (f >> id >> type >> d >> rho >> x >> y >> z) p.add(s, 0, x, y, z);
+    if (static_cast<long>(p.size()) != particles) {
+        p = Particles{};
+        return false;
+    }
+    for (std::size_t q = 0; q < p.id.size(); ++q) p.id[q] = static_cast<std::int64_t>(q);
+    return true;
+}
+
+// The settled bed from the cache folder ($MLF_CACHE_DIR, else ~/.cache/mlf), settled and stored
+// there on the first run.
+Particles cached_packed_bed(long particles, int threads, double& settle_time, long& settle_steps) {
+    std::filesystem::path dir;
+    if (const char* c = std::getenv("MLF_CACHE_DIR"); c && *c)
+        dir = c;
+    else if (const char* h = std::getenv("HOME"); h && *h)
+        dir = std::filesystem::path(h) / ".cache" / "mlf";
+    const std::string name = fmt::format("packed_bed_{}_v1.data", particles);
+    Particles p;
+    if (!dir.empty() && read_liggghts_data(dir / name, particles, p)) {
+        spdlog::info("bench dpm: settled packed bed read from {}", (dir / name).string());
+        settle_time = -1.0;
+        settle_steps = 0;
+        return p;
+    }
+    p = settle_packed_bed(particles, threads, settle_time, settle_steps);
+    if (!dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (!ec) write_liggghts_data(p, glass()[0], dir / name);
+    }
+    return p;
+}
+
+nlohmann::json packed_run(const Particles& settled, long relax_steps, long steps, int threads) {
+    auto species = glass();
+    DemSystem sys(species, packed_table(species, 0.97), packed_settings(threads));
+    sys.particles() = settled;
+    sys.initialise();
+    sys.run(relax_steps);
+    const long rebuilds0 = sys.counters().rebuilds;
+    Timer t;
+    sys.run(steps);
+    const double sec = t.seconds();
+    const double n = static_cast<double>(settled.size());
+    const double ke = kinetic_energy(sys.particles()) / n;
+    double pair_c = 0, wall_c = 0;
+    count_contacts(sys, pair_c, wall_c);
+    return {{"threads", threads},
+            {"particles", settled.size()},
+            {"steps", steps},
+            {"dt", sys.dt()},
+            {"seconds", sec},
+            {"rebuilds", sys.counters().rebuilds - rebuilds0},
+            {"contacts_per_particle", pair_c},
+            {"wall_contacts_per_particle", wall_c},
+            {"kinetic_energy_per_particle_J", ke},
+            {"bytes_per_particle", dem_bytes_per_particle(sys)},
+            {"particle_steps_per_s", n * steps / sec}};
 }
 
 nlohmann::json settling(long particles, long steps, int threads) {
@@ -79,6 +287,32 @@ nlohmann::json bubbling(long particles, long gas_steps, int threads) {
 
 nlohmann::json run_dpm_benchmark(const DpmBenchmarkOptions& o) {
     nlohmann::json out{{"benchmark", "dpm"}};
+    {
+        double settle_time = 0;
+        long settle_steps = 0;
+        const Particles settled =
+            cached_packed_bed(o.packed_particles, std::max(1, o.max_threads), settle_time, settle_steps);
+        if (!o.packed_bed_out.empty()) write_liggghts_data(settled, glass()[0], o.packed_bed_out);
+        nlohmann::json runs = nlohmann::json::array();
+        for (int t = 1; t <= o.max_threads; ++t) {
+            spdlog::info("bench dpm: packed bed, {} particles, {} thread(s)", o.packed_particles, t);
+            runs.push_back(packed_run(settled, o.packed_relax_steps, o.packed_steps, t));
+        }
+        nlohmann::json pb = runs[0];
+        pb["runs"] = runs;
+        if (settle_time >= 0.0) {
+            pb["settle_time_s"] = settle_time;
+            pb["settle_steps"] = settle_steps;
+        }
+        if (o.max_threads >= 2)
+            pb["two_thread_efficiency"] = runs[1]["particle_steps_per_s"].get<double>() /
+                                          (2.0 * runs[0]["particle_steps_per_s"].get<double>());
+        out["packed_bed"] = pb;
+    }
+    if (o.packed_only) {
+        out["omp_max_threads"] = omp_get_max_threads();
+        return out;
+    }
     nlohmann::json settle = nlohmann::json::array(), bubble = nlohmann::json::array();
     for (int t = 1; t <= o.max_threads; ++t) {
         spdlog::info("bench dpm: settling bed, {} particles, {} thread(s)", o.settling_particles, t);

@@ -1,13 +1,32 @@
 #pragma once
-// `mlf bench dpm`: particle-steps per second of (a) a settling bed of soft spheres without gas
-// (the scene of bench/peers/liggghts/in.settle: 2.5 mm glass, k_n = 10⁴ N/m, e_n = 0.9, μ = 0.1,
-// Δt = t_c/20, 80 × 80 mm box) and (b) the coupled pseudo-2D bubbling bed (Table 1 geometry,
-// 150 × 15 mm, 10 mm gas cells, 1.3 m/s background), each at 1 and 2 OpenMP threads.
+// `mlf bench dpm`: particle-steps per second of
+//   (a) packed_bed, the headline: the seed-scale pseudo-2D bed of Table 1 of the seed paper
+//       (150 × 15 × 450 mm box with walls, 20 350 glass spheres of 2.5 mm, 2526 kg/m³,
+//       k_n = 7000 N/m, e_n = 0.97, μ = 0.1 for pairs and walls, Δt = t_c/20, gas at rest), timed
+//       after it has settled: a lattice start poured with e_n = 0.3 until the kinetic energy per
+//       particle is below 10⁻³ m g d, then the bed is restarted at rest with e_n = 0.97, relaxed
+//       for `packed_relax_steps` and timed for `packed_steps`; reports contacts per particle and
+//       the memory of the DEM state per particle. The settled bed is kept in a cache folder
+//       ($MLF_CACHE_DIR, else ~/.cache/mlf) for later runs and can be written as a LIGGGHTS
+//       data file so that bench/peers/liggghts/ times the same bed.
+//   (b) settling_bed: a free fall right after a lattice start (the scene of
+//       bench/peers/liggghts/in.settle: k_n = 10⁴ N/m, e_n = 0.9, 80 × 80 mm box): few contacts,
+//       so it times the integrator and the list, not the work of a fluidised bed;
+//   (c) bubbling_bed: the coupled pseudo-2D bubbling bed (150 × 15 mm, 10 mm gas cells, 1.3 m/s
+//       background);
+// each at 1 and 2 OpenMP threads.
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 namespace mlf::dpm {
 
 struct DpmBenchmarkOptions {
+    long packed_particles = 20350;
+    long packed_steps = 4000;         // timed steps of the settled bed
+    long packed_relax_steps = 1000;   // steps at e_n = 0.97 before timing
+    std::string packed_bed_out;       // LIGGGHTS data file of the settled bed ("": none)
+    bool packed_only = false;         // skip the free fall and the coupled bed
     long settling_particles = 20000;
     long settling_steps = 2000;
     long bubbling_particles = 8000;

@@ -65,7 +65,13 @@ void add_dpm_commands(CLI::App& app) {
     auto* bench = app.get_subcommand("bench");
     auto b = std::make_shared<dpm::DpmBenchmarkOptions>();
     auto bjson = std::make_shared<bool>(false);
-    auto* c = bench->add_subcommand("dpm", "DPM: particle-steps/s of a settling bed and the coupled bubbling bed, 1 and 2 threads");
+    auto* c = bench->add_subcommand(
+        "dpm", "DPM: particle-steps/s of the settled seed-scale bed, a free-falling bed and the coupled bubbling bed, "
+               "1 and 2 threads");
+    c->add_option("--packed-particles", b->packed_particles, "Spheres in the settled packed bed");
+    c->add_option("--packed-steps", b->packed_steps, "Timed DEM steps of the settled packed bed");
+    c->add_option("--packed-bed-out", b->packed_bed_out, "Write the settled bed as a LIGGGHTS data file");
+    c->add_flag("--packed-only", b->packed_only, "Time only the settled packed bed");
     c->add_option("--particles", b->settling_particles, "Spheres in the settling bed");
     c->add_option("--steps", b->settling_steps, "Timed DEM steps of the settling bed");
     c->add_option("--bubbling-particles", b->bubbling_particles, "Spheres in the bubbling bed");
@@ -78,6 +84,11 @@ void add_dpm_commands(CLI::App& app) {
             std::cout << r.dump() << "\n";
             return;
         }
+        for (const auto& e : r["packed_bed"]["runs"])
+            std::cout << fmt::format("packed bed    {} threads: {:.3g} particle-steps/s ({:.2f} contacts/particle)\n",
+                                     e["threads"].get<int>(), e["particle_steps_per_s"].get<double>(),
+                                     e["contacts_per_particle"].get<double>());
+        if (!r.contains("settling_bed")) return;
         for (const auto& e : r["settling_bed"])
             std::cout << fmt::format("settling bed  {} threads: {:.3g} particle-steps/s\n", e["threads"].get<int>(),
                                      e["particle_steps_per_s"].get<double>());
