@@ -47,44 +47,61 @@ DemSettings packed_settings(int threads) {
 
 // Settles the bed: a staggered lattice start (pitch 1.02 d, 157 mm tall for 20 350 spheres)
 // collapses under 4 g with e_n = 0.3 until the kinetic energy per particle is below 10⁻³ m g d
-// (the static overlaps under 4 g stay below 0.3 % of d at k_n = 7000 N/m; the restart at 1 g
-// relaxes them). Returns the particles at rest and the simulated settling time.
+// (the static overlaps under 4 g stay below 0.3 % of d at k_n = 7000 N/m), then rests again at
+// 1 g. Returns the particles at rest and the simulated settling time.
 Particles settle_packed_bed(long particles, int threads, double& settle_time, long& settle_steps) {
     auto species = glass();
-    DemSettings s = packed_settings(threads);
-    s.max_overlap_fraction = 0.1;
-    s.gravity = {0.0, 0.0, -4.0 * 9.81};
-    DemSystem sys(species, packed_table(species, 0.3), s);
-    LatticeFill fill;
-    fill.staggered = true;
-    fill.spacing = 1.02;
-    fill.jitter = 0.004;
-    fill.lo = {0, 0, 0};
-    fill.hi = kPackedBox;
-    fill.count = particles;
-    fill.seed = 1;
-    fill_lattice(sys, fill);
-    sys.initialise();
     const double m = species[0].mass(), threshold = 1e-3 * m * 9.81 * species[0].diameter;
-    spdlog::debug("bench dpm: settling {} spheres from a staggered lattice", particles);
-    const long chunk = 1000;
     const double max_time = 3.0;
-    double ke = 0.0;
-    while (true) {
-        sys.run(chunk);
-        ke = kinetic_energy(sys.particles()) / static_cast<double>(particles);
-        spdlog::debug("bench dpm: settling, t = {:.3f} s, KE/particle {:.3g} J", sys.time(), ke);
-        if (sys.time() > 0.05 && ke < threshold) break;
-        if (sys.time() > max_time)
-            throw SolverError(fmt::format("bench dpm: the packed bed did not settle in {} s (kinetic energy per "
-                                          "particle {:.3g} J, threshold {:.3g} J)",
-                                          max_time, ke, threshold));
+    // Runs `sys` in chunks until its kinetic energy per particle is below the threshold.
+    auto run_to_rest = [&](DemSystem& sys, double min_time, const char* what) {
+        double ke = 0.0;
+        while (true) {
+            sys.run(1000);
+            ke = kinetic_energy(sys.particles()) / static_cast<double>(particles);
+            spdlog::debug("bench dpm: settling ({}), t = {:.3f} s, KE/particle {:.3g} J", what, sys.time(), ke);
+            if (sys.time() > min_time && ke < threshold) break;
+            if (sys.time() > max_time)
+                throw SolverError(fmt::format("bench dpm: the packed bed did not settle in {} s (kinetic energy per "
+                                              "particle {:.3g} J, threshold {:.3g} J)",
+                                              max_time, ke, threshold));
+        }
+        settle_time += sys.time();
+        settle_steps += sys.counters().steps;
+    };
+    settle_time = 0.0;
+    settle_steps = 0;
+    Particles p;
+    {
+        DemSettings s = packed_settings(threads);
+        s.max_overlap_fraction = 0.1;
+        s.gravity = {0.0, 0.0, -4.0 * 9.81};
+        DemSystem sys(species, packed_table(species, 0.3), s);
+        LatticeFill fill;
+        fill.staggered = true;
+        fill.spacing = 1.02;
+        fill.jitter = 0.004;
+        fill.lo = {0, 0, 0};
+        fill.hi = kPackedBox;
+        fill.count = particles;
+        fill.seed = 1;
+        fill_lattice(sys, fill);
+        spdlog::debug("bench dpm: settling {} spheres from a staggered lattice under 4 g", particles);
+        sys.initialise();
+        run_to_rest(sys, 0.05, "4 g");
+        p = sys.particles();
     }
-    settle_time = sys.time();
-    settle_steps = sys.counters().steps;
-    spdlog::info("bench dpm: packed bed settled after {:.3f} s simulated ({} steps), KE/particle {:.3g} J", settle_time,
-                 settle_steps, ke);
-    Particles p = sys.particles();
+    {
+        // The same bed unloaded to 1 g, still at e_n = 0.3, so that the restart at e_n = 0.97 holds
+        // no stored elastic energy.
+        for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) std::fill(v->begin(), v->end(), 0.0);
+        DemSystem sys(species, packed_table(species, 0.3), packed_settings(threads));
+        sys.particles() = p;
+        sys.initialise();
+        run_to_rest(sys, 0.005, "1 g");
+        p = sys.particles();
+    }
+    spdlog::info("bench dpm: packed bed settled after {:.3f} s simulated ({} steps)", settle_time, settle_steps);
     for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) std::fill(v->begin(), v->end(), 0.0);
     return p;
 }
@@ -182,7 +199,7 @@ Particles cached_packed_bed(long particles, int threads, double& settle_time, lo
         dir = c;
     else if (const char* h = std::getenv("HOME"); h && *h)
         dir = std::filesystem::path(h) / ".cache" / "mlf";
-    const std::string name = fmt::format("packed_bed_{}_v1.data", particles);
+    const std::string name = fmt::format("packed_bed_{}_v2.data", particles);
     Particles p;
     if (!dir.empty() && read_liggghts_data(dir / name, particles, p)) {
         spdlog::info("bench dpm: settled packed bed read from {}", (dir / name).string());
