@@ -11,15 +11,16 @@ namespace mlf {
 double drag_force_on_particle(double F_d, double mu, double d, double U_s) { return 3.0 * kPi * mu * d * U_s * F_d; }
 
 DragLaw::DragLaw(DragVariant law, ModelInfo info, drag::DragLawInfo range)
-    : law_(std::move(law)), info_(std::move(info)), range_(range) {}
+    : law_(std::move(law)), info_(std::move(info)), range_(range) {
+    const auto* fitted = std::get_if<drag::FittedDrag>(&law_);
+    span_ = fitted && fitted->span().is_hull()
+                ? fitted->span()
+                : drag::DragSpan::box(range_.phi_min, range_.phi_max, range_.re_min, range_.re_max);
+}
 
 double DragLaw::beta(double phi, double rho_g, double mu, double d, double slip_speed) const {
     const double re = rho_g * d * (1.0 - phi) * slip_speed / mu;
     return beta_from_F_d(F_d(phi, re), phi, mu, d);
-}
-
-bool DragLaw::extrapolated(double phi, double re) const {
-    return phi < range_.phi_min || phi > range_.phi_max || re < range_.re_min || re > range_.re_max;
 }
 
 namespace {
@@ -68,7 +69,8 @@ DragLaw make_drag_law(const std::string& name) {
                        s.form == "expression" ? fmt::format("fitted expression {}", s.expression)
                                               : fmt::format("fitted form {}", s.form),
                        "F_d, superficial Re",
-                       fmt::format("fitted data: phi {:g}-{:g}, Re {:g}-{:g}", s.phi_min, s.phi_max, s.re_min, s.re_max),
+                       fmt::format("fitted data: phi {:g}-{:g}, Re {:g}-{:g}{}", s.phi_min, s.phi_max, s.re_min,
+                                   s.re_max, s.outside.empty() ? "" : "; joins " + s.outside + " outside the table's hull"),
                        s.source.empty() ? std::string("mlf fit drag") : "mlf fit drag on " + s.source};
         const drag::DragLawInfo range = law.info();
         return DragLaw(DragVariant{std::move(law)}, std::move(info), range);

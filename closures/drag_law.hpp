@@ -53,8 +53,11 @@ public:
     double F_t(double phi, double re) const { return F_t_from_F_d(F_d(phi, re), phi); }
     // β from the flow state: Re = ρ d (1−φ)|u−v| / μ.
     double beta(double phi, double rho_g, double mu, double d, double slip_speed) const;
-    // True when (φ, Re) lies outside the range of the data the law was built on.
-    bool extrapolated(double phi, double re) const;
+    // True when (φ, Re) lies outside the region the law was built on: a named law's declared
+    // validity box, a fitted law's table hull (closures/drag/drag_span.hpp; its [range] box for a
+    // law file without [span]).
+    bool extrapolated(double phi, double re) const { return !span_.contains(phi, re); }
+    const drag::DragSpan& span() const { return span_; }
 
     const ModelInfo& info() const { return info_; }
     const drag::DragLawInfo& range() const { return range_; }
@@ -70,6 +73,7 @@ private:
     DragVariant law_;
     ModelInfo info_;
     drag::DragLawInfo range_;
+    drag::DragSpan span_;
 };
 
 using DragRegistry = Registry<DragLaw>;

@@ -7,6 +7,7 @@ mlf_add_module(dpm
     bed_builder.cpp
     gas_phase.cpp
     coupling.cpp
+    drag_coverage.cpp
     cfd_dem.cpp
     benchmark.cpp
     statistics.cpp

@@ -186,10 +186,11 @@ void Coupling::particle_forces(Particles& p, const GasPhase& gas) {
     const std::size_t n = p.size();
     const bool active[3] = {true, !g.is_2d(), true};
     drag_sum_[0] = drag_sum_[1] = drag_sum_[2] = 0.0;
+    drag_mag_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const double v[3] = {p.vx[i], p.vy[i], p.vz[i]};
         const double vp = 4.0 / 3.0 * kPi * p.radius[i] * p.radius[i] * p.radius[i];
-        double F[3];
+        double F[3], drag2 = 0.0;
         for (int a = 0; a < 3; ++a) {
             double ua = 0.0, grad = 0.0;
             if (active[a]) {
@@ -204,8 +205,10 @@ void Coupling::particle_forces(Particles& p, const GasPhase& gas) {
             }
             const double drag = gamma_[i] * (ua - v[a]);
             if (active[a]) drag_sum_[a] += drag;
+            drag2 += drag * drag;
             F[a] = drag - vp * grad;
         }
+        drag_mag_[i] = std::sqrt(drag2);
         p.ex[i] = F[0], p.ey[i] = F[1], p.ez[i] = F[2];
     }
 }

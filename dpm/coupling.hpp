@@ -48,6 +48,8 @@ public:
     const std::vector<double>& gamma() const { return gamma_; }
     // Re = ρ_g d (1−φ)|u−v|/μ of each particle at the last assemble_drag().
     const std::vector<double>& reynolds_at_particles() const { return re_; }
+    // |drag| of each particle at the last particle_forces() (without the pressure gradient), N.
+    const std::vector<double>& drag_magnitudes() const { return drag_mag_; }
     void set_floor_hits(long hits) { floor_hits_ = hits; }
 
 private:
@@ -61,7 +63,7 @@ private:
     DragLaw law_;
     std::vector<std::int32_t> cell_lo_, face_lo_;  // 3 per particle
     std::vector<double> cell_w_, face_w_;          // 6 per particle: (w0, w1) per axis
-    std::vector<double> gamma_, phi_, re_;
+    std::vector<double> gamma_, phi_, re_, drag_mag_;
     double drag_sum_[3] = {0, 0, 0};
     long floor_hits_ = 0, last_floor_hits_ = 0;
 };

@@ -18,6 +18,7 @@
 #include "core/xdmf.hpp"
 #include "dpm/cfd_dem.hpp"
 #include "dpm/dpm_scene.hpp"
+#include "dpm/drag_coverage.hpp"
 #include "dpm/scene_recorder.hpp"
 
 namespace mlf::dpm {
@@ -175,11 +176,39 @@ struct Ramp {
     }
 };
 
-void save_checkpoint(const std::filesystem::path& out, const CfdDem& sim, const SceneRecorder& rec) {
+void save_checkpoint(const std::filesystem::path& out, const CfdDem& sim, const SceneRecorder& rec,
+                     const DragCoverage& coverage) {
     write_hdf5_atomic(out / "checkpoint.h5", [&](Hdf5File& f) {
         sim.save(f);
         rec.save(f);
+        coverage.save(f, "/drag_coverage");
     });
+}
+
+// drag_coverage.csv (the binned impulse) and drag_coverage_region.csv (where the law was built);
+// returns the manifest entries of derived.dpm.
+nlohmann::json write_drag_coverage(const DragCoverage& c, const DragLaw& law, const std::filesystem::path& out,
+                                   Manifest& m, const std::string& drag_name) {
+    write_csv(out / "drag_coverage.csv", c.table());
+    write_csv(out / "drag_coverage_region.csv", DragCoverage::region_table(law));
+    auto rel = [&](const std::string& f) { return std::filesystem::relative(out / f, m.run_dir()).string(); };
+    m.add_file(rel("drag_coverage.csv"), "dpm drag impulse |F_drag| dt binned in (phi, log10 Re), and its covered part");
+    m.add_file(rel("drag_coverage_region.csv"), "dpm: the region the drag law was built on (table points, hull vertices)");
+    const bool hull = law.span().is_hull();
+    const std::string against = hull ? "the hull of the fitted law's table points in (phi, log10 Re)"
+                                     : fmt::format("the declared validity range of {} (phi {:g}-{:g}, Re {:g}-{:g})",
+                                                   drag_name, law.range().phi_min, law.range().phi_max,
+                                                   law.range().re_min, law.range().re_max);
+    const double f = c.fraction();
+    if (std::isfinite(f)) {
+        spdlog::info("dpm: drag coverage {:.3f} (fraction of the drag impulse inside {})", f, against);
+        if (f < 0.9)
+            m.add_warning(fmt::format("dpm: only {:.1f} % of the drag impulse lies inside {}; the rest used {}", 100 * f,
+                                      against, hull ? "the join to the outer law (extrapolated)" : "the law outside its range"));
+    }
+    return {{"drag_coverage", std::isfinite(f) ? nlohmann::json(f) : nlohmann::json(nullptr)},
+            {"drag_coverage_against", against},
+            {"drag_impulse_Ns", c.total()}};
 }
 }  // namespace
 
@@ -187,11 +216,13 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
     std::filesystem::create_directories(out);
     auto sim = make_scene_cfd(s);
     SceneRecorder rec(sim->gas().grid(), s.bubble_threshold);
+    DragCoverage coverage;
     const bool resumed = resume && std::filesystem::exists(out / "checkpoint.h5");
     if (resumed) {
         const Hdf5File f = Hdf5File::open_read(out / "checkpoint.h5");
         sim->restore(f);
         rec.load(f);
+        coverage.load(f, "/drag_coverage");
         spdlog::info("dpm: resumed from {} at t = {:.6g} s (gas step {})", (out / "checkpoint.h5").string(),
                      sim->time(), sim->gas_steps());
     } else {
@@ -220,6 +251,8 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
         if (const long k = ramp.index(step); k >= 0)
             sim->gas().boundaries().face(2, 0).background_velocity = s.ramp_velocities[k];
         sim->step();
+        coverage.add_step(sim->coupling().drag_law(), sim->coupling().solid_fraction_at_particles(),
+                          sim->coupling().reynolds_at_particles(), sim->coupling().drag_magnitudes(), s.gas.dt);
         const long n = step + 1;
         rec.after_step(*sim, n > avg_start);
         if (ramp.in_window(step)) rec.ramp_accumulate(*sim);
@@ -228,7 +261,7 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
         if (n > avg_start && n % e_avg == 0) rec.sample_averages(*sim);
         if (e_snap && (n % e_snap == 0)) snaps.write(*sim);
         if (e_ckpt && n % e_ckpt == 0 && n < total) {
-            save_checkpoint(out, *sim, rec);
+            save_checkpoint(out, *sim, rec, coverage);
             rec.write_tables(out, ramp.size > 0);
         }
         progress.update(static_cast<double>(n - first));
@@ -258,8 +291,9 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
         m.add_file(rel("fields.xmf"), "dpm gas snapshots (XDMF)");
     }
     if (e_ckpt && std::filesystem::exists(out / "checkpoint.h5")) m.add_file(rel("checkpoint.h5"), "dpm checkpoint");
+    const nlohmann::json cov = write_drag_coverage(coverage, sim->coupling().drag_law(), out, m, s.drag);
     const PhiReRange est = estimate_phi_re_range(s);
-    m.set_derived("dpm", {{"particles", sim->dem().particles().size()}, {"gas_steps", r.gas_steps},
+    nlohmann::json derived = {{"particles", sim->dem().particles().size()}, {"gas_steps", r.gas_steps},
                           {"substeps", sim->substeps()}, {"dem_dt_s", sim->dem().dt()},
                           {"t_c_min_s", sim->dem().contacts().min_collision_time()},
                           {"wall_s", r.wall_seconds}, {"particle_steps_per_s", r.particle_steps_per_s},
@@ -272,7 +306,9 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
                           {"visited", {{"phi_min", r.phi_min}, {"phi_max", r.phi_max}, {"re_min", r.re_min}, {"re_max", r.re_max}}},
                           {"estimated", {{"phi_min", est.phi_min}, {"phi_max", est.phi_max}, {"re_min", est.re_min},
                                          {"re_max", est.re_max}, {"u_mf_m_s", est.u_mf}, {"u_terminal_m_s", est.u_terminal}}},
-                          {"resumed", resumed}});
+                          {"resumed", resumed}};
+    derived.update(cov);
+    m.set_derived("dpm", derived);
     m.add_wall_time("dpm", r.wall_seconds);
     m.save();
     return r;

@@ -407,6 +407,9 @@ drag::FittedLawSpec law_spec(const DragData& data, const DragFitSetup& setup, co
     s.phi_max = *std::max_element(data.phi.begin(), data.phi.end());
     s.re_min = *std::min_element(data.re.begin(), data.re.end());
     s.re_max = *std::max_element(data.re.begin(), data.re.end());
+    s.outside = setup.outside;
+    s.span_phi = data.phi;
+    s.span_re = data.re;
     s.source = data.source;
     s.target = data.target;
     s.n_points = r.n_points;

@@ -47,6 +47,7 @@ struct DragFitSetup {
     double loss_scale = 0;                 // 0: 1 with σ, 0.05 (5 %) for relative residuals
     int folds = 5;                         // k of the cross-validation; 0 switches it off
     int max_iterations = 200;
+    std::string outside = "bvk";  // named law the fitted law joins outside the table's hull ("" = none)
 };
 
 // "a=1", "a=1:0:10", "a=1:0:" (lower bound only), "a=1::10"; throws InputError for a missing
@@ -83,7 +84,8 @@ struct DragFitResult {
 
 DragFitResult fit_drag(const DragData& data, const DragFitSetup& setup);
 
-// The law file of a fit: form, every parameter, covariance of the free ones, range of the data.
+// The law file of a fit: form, every parameter, covariance of the free ones, range of the data,
+// the table's points (its hull is where the fitted form holds) and the outer law.
 drag::FittedLawSpec law_spec(const DragData& data, const DragFitSetup& setup, const DragFitResult& result);
 
 }  // namespace mlf::fitting

@@ -19,14 +19,43 @@ double DragData::sigma_F_d(std::size_t i) const {
 }
 
 namespace {
-// An mlf drag table from runs with one realisation each has F_d_stderr = 0 everywhere: no σ was
-// measured, so the fit is unweighted (an explicit `sigma` column of zeros stays an error).
-void drop_unmeasured_stderr(DragData& d) {
-    if (std::all_of(d.sigma.begin(), d.sigma.end(), [](double x) { return x == 0.0; })) {
-        spdlog::info("{}: the standard-error column is zero everywhere (one realisation per point); fitting "
-                     "unweighted, with relative residuals",
-                     d.source);
+// σ² = stderr² + disc² of the target column, from whichever of the two the table has (F_d columns
+// for an F_t target: σ(F_t) = σ(F_d)/(1−φ)). An mlf drag table from runs with one realisation
+// each has F_d_stderr = 0 everywhere: where every σ is zero nothing was measured, so the fit is
+// unweighted (an explicit `sigma` column of zeros stays an error).
+template <class Column>
+void combine_errors(DragData& d, const std::string& target, Column&& column) {
+    const std::string other = target == "F_d" ? "F_t" : "F_d";
+    std::vector<std::string> used;
+    for (const std::string suffix : {"_stderr", "_disc"}) {
+        std::vector<double> v;
+        std::string name = target + suffix;
+        if (!column(name, v) && target == "F_t" && column(other + suffix, v)) {
+            name = other + suffix;
+            for (std::size_t i = 0; i < v.size() && i < d.phi.size(); ++i) v[i] /= 1.0 - d.phi[i];
+        }
+        if (v.empty()) continue;
+        if (v.size() != d.phi.size()) throw InputError(fmt::format("{}: the columns differ in length", d.source));
+        if (d.sigma.empty()) d.sigma.assign(v.size(), 0.0);
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            if (!std::isfinite(v[i]) || v[i] < 0.0)
+                throw InputError(fmt::format("{}: row {}, column '{}': {} must be a finite number >= 0", d.source, i + 1,
+                                             name, v[i]));
+            d.sigma[i] = std::hypot(d.sigma[i], v[i]);
+        }
+        used.push_back(name);
+    }
+    if (used.empty()) {
+        spdlog::info("{}: no sigma, {}_stderr or {}_disc column; fitting unweighted, with relative residuals",
+                     d.source, target, target);
+    } else if (std::all_of(d.sigma.begin(), d.sigma.end(), [](double x) { return x == 0.0; })) {
+        spdlog::info("{}: {} zero everywhere (one realisation per point, no resolution pair); fitting unweighted, "
+                     "with relative residuals",
+                     d.source, join(used, " and "));
         d.sigma.clear();
+    } else {
+        spdlog::info("{}: weights 1/sigma^2 with sigma^2 = {}", d.source,
+                     used.size() == 2 ? used[0] + "^2 + " + used[1] + "^2" : used[0] + "^2");
     }
 }
 
@@ -53,13 +82,12 @@ DragData from_csv(const std::filesystem::path& file, const std::string& target) 
     d.F = t.numbers(target, src);
     if (t.has_column("sigma")) {
         d.sigma = t.numbers("sigma", src);
-    } else if (t.has_column(target + "_stderr")) {
-        d.sigma = t.numbers(target + "_stderr", src);
-        drop_unmeasured_stderr(d);
-    } else if (target == "F_t" && t.has_column("F_d_stderr")) {
-        d.sigma = t.numbers("F_d_stderr", src);
-        for (std::size_t i = 0; i < d.sigma.size(); ++i) d.sigma[i] /= 1.0 - d.phi[i];  // σ(F_t) = σ(F_d)/(1−φ)
-        drop_unmeasured_stderr(d);
+    } else {
+        combine_errors(d, target, [&](const std::string& name, std::vector<double>& v) {
+            if (!t.has_column(name)) return false;
+            v = t.numbers(name, src);
+            return true;
+        });
     }
     return d;
 }
@@ -81,7 +109,6 @@ DragData from_hdf5(const std::filesystem::path& file, const std::string& target)
     DragData d;
     d.target = target;
     d.source = src;
-    bool from_stderr = false;
     try {
         H5::Exception::dontPrint();
         H5::H5File h5(src, H5F_ACC_RDONLY);
@@ -94,13 +121,13 @@ DragData from_hdf5(const std::filesystem::path& file, const std::string& target)
         d.F = read_dataset(g, target, src);
         if (g.nameExists("sigma")) {
             d.sigma = read_dataset(g, "sigma", src);
-        } else if (g.nameExists(target + "_stderr")) {
-            d.sigma = read_dataset(g, target + "_stderr", src);
-            from_stderr = true;
-        } else if (target == "F_t" && g.nameExists("F_d_stderr")) {
-            d.sigma = read_dataset(g, "F_d_stderr", src);
-            from_stderr = true;
-            for (std::size_t i = 0; i < d.sigma.size() && i < d.phi.size(); ++i) d.sigma[i] /= 1.0 - d.phi[i];
+        } else {
+            if (d.re.size() != d.phi.size()) throw InputError(fmt::format("{}: the columns differ in length", src));
+            combine_errors(d, target, [&](const std::string& name, std::vector<double>& v) {
+                if (!g.nameExists(name)) return false;
+                v = read_dataset(g, name, src);
+                return true;
+            });
         }
     } catch (const H5::Exception& e) {
         throw InputError(fmt::format("{}: cannot read the HDF5 drag table: {}", src, e.getDetailMsg()));
@@ -108,7 +135,6 @@ DragData from_hdf5(const std::filesystem::path& file, const std::string& target)
     if (d.phi.empty()) throw InputError(fmt::format("{}: the table has no data rows", src));
     if (d.re.size() != d.phi.size() || d.F.size() != d.phi.size() || (!d.sigma.empty() && d.sigma.size() != d.phi.size()))
         throw InputError(fmt::format("{}: the columns differ in length", src));
-    if (from_stderr) drop_unmeasured_stderr(d);
     return d;
 }
 

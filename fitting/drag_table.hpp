@@ -5,7 +5,11 @@
 //
 // HDF5 tables hold one 1-D dataset per column, named like the CSV columns, in the root group or
 // in a group /table. The standard deviation of the target column is taken from `sigma`, else from
-// `<target>_stderr`; without either the fit is unweighted (relative residuals).
+// the standard error `<target>_stderr` and the discretisation error `<target>_disc` (the distance
+// of a row's value from its Richardson-extrapolated limit) together:
+//   σ² = stderr² + disc²
+// (either may be missing; F_d columns serve an F_t fit divided by 1−φ). Without any of them, or
+// with all of them zero, the fit is unweighted (relative residuals), and the log says so.
 //
 // Every value is checked: 0 < phi < 1, re >= 0, F > 0, sigma > 0, all finite; the error names the
 // file, the row and the column (core/csv.hpp does the cell check for CSV).

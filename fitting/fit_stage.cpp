@@ -37,6 +37,15 @@ void add_fit_schema(CaseSchema& schema) {
         .default_value(0.0)
         .min(0.0);
     t.key("folds", ValueType::Integer, "k of the k-fold cross-validation (0: off)").default_value(std::int64_t{5}).min(0).max(1000);
+    t.key("outside", ValueType::String,
+          "named law (mlf drag list) the fitted law joins outside the table's hull (closures/drag/fitted_drag.hpp)")
+        .default_value(std::string("bvk"))
+        .check([](const CaseValue& v) {
+            const auto& s = std::get<std::string>(v);
+            return drag_registry().contains(s) ? std::string()
+                                               : fmt::format("unknown drag law '{}'{}", s,
+                                                             did_you_mean(s, drag_registry().names()));
+        });
     t.key("out", ValueType::String, "law file, relative to the run folder").default_value(std::string("drag_law.toml"));
 }
 
@@ -55,6 +64,7 @@ FitSettings fit_settings_from_case(const CaseTable& c) {
     s.loss_scale = c.real("loss_scale");
     s.folds = static_cast<int>(c.integer("folds"));
     s.out = c.string("out");
+    s.outside = c.string("outside");
     return s;
 }
 
@@ -65,6 +75,10 @@ DragFitSetup make_fit_setup(const FitSettings& s) {
     setup.loss = s.loss;
     setup.loss_scale = s.loss_scale;
     setup.folds = s.folds;
+    if (!s.outside.empty() && !drag_registry().contains(s.outside))
+        throw InputError(fmt::format("unknown outer drag law '{}'{}; known: {}", s.outside,
+                                     did_you_mean(s.outside, drag_registry().names()), join(drag_registry().names(), ", ")));
+    setup.outside = s.outside;
     return setup;
 }
 

@@ -9,6 +9,7 @@
 //   target = "F_d"                                # fitted column: F_d or F_t
 //   loss = "none"                                 # none | huber | cauchy, scale loss_scale
 //   folds = 5                                     # k-fold cross-validation (0: off)
+//   outside = "bvk"                               # named law joined outside the table's hull
 //   out = "drag_law.toml"                         # law file, relative to the run folder
 //
 // The stage writes into the run folder: the law file, fit_report.json (the --json object of the
@@ -38,6 +39,7 @@ struct FitSettings {
     double loss_scale = 0;
     int folds = 5;
     std::string out = "drag_law.toml";
+    std::string outside = "bvk";
 };
 
 void add_fit_schema(CaseSchema& schema);

@@ -1,5 +1,5 @@
 // mlf fit drag TABLE --form NAME | --expr "..." [--param a=1[:lo:hi]]... [--free a,b] [--target F_d|F_t]
-//                    [--loss huber|cauchy] [--loss-scale A] [--folds K] [--out LAW.toml] [--json]
+//                    [--loss huber|cauchy] [--loss-scale A] [--folds K] [--outside LAW] [--out LAW.toml] [--json]
 #include <iostream>
 
 #include <fmt/format.h>
@@ -60,6 +60,8 @@ void add_fit_commands(CLI::App& app) {
     drag->add_option("--loss", s.loss, "Robust loss: none, huber, cauchy")->capture_default_str();
     drag->add_option("--loss-scale", s.loss_scale, "Loss scale on the residual (0: 1 with sigma, 0.05 without)");
     drag->add_option("--folds", s.folds, "k of the k-fold cross-validation (0: off)")->capture_default_str();
+    drag->add_option("--outside", s.outside, "Named law joined outside the table's hull (mlf drag list)")
+        ->capture_default_str();
     drag->add_option("--out", o->out, "Write the fitted law (LAW.toml) here");
     drag->add_flag("--json", o->json, "Print one JSON object");
     drag->callback([o] { fit_drag_command(*o); });

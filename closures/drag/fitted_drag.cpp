@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
+#include "closures/drag_law.hpp"
 #include "core/atomic_file.hpp"
 #include "core/case_file.hpp"
 #include "core/errors.hpp"
@@ -30,6 +32,12 @@ const CaseSchema& law_schema() {
         range.key("phi_max", ValueType::Real, "largest phi of the data").required().min(0.0).max(1.0, false);
         range.key("re_min", ValueType::Real, "smallest Re of the data").required().min(0.0);
         range.key("re_max", ValueType::Real, "largest Re of the data").required().min(0.0);
+        r.key("outside", ValueType::String, "named law joined outside the data's span (mlf drag list)");
+        TableSpec& span = r.table("span", "the table's points and the band of the join").optional();
+        span.key("phi", ValueType::RealList, "solid fraction of every table point").required();
+        span.key("re", ValueType::RealList, "Reynolds number of every table point").required().min(0.0);
+        span.key("band_phi", ValueType::Real, "width of the join's band in phi").default_value(0.05).min(0.0, false);
+        span.key("band_log10re", ValueType::Real, "width of the join's band in log10 Re").default_value(0.5).min(0.0, false);
         TableSpec& fit = r.table("fit", "summary of the fit that wrote the file").optional();
         fit.key("source", ValueType::String, "fitted table").default_value(std::string());
         fit.key("target", ValueType::String, "fitted column").default_value(std::string("F_d")).choices({"F_d", "F_t"});
@@ -117,6 +125,29 @@ FittedLawSpec read_fitted_law(const std::filesystem::path& file) {
     s.re_max = range.real("re_max");
     if (s.phi_min > s.phi_max || s.re_min > s.re_max)
         throw InputError(fmt::format("{}: [range] minimum above maximum", file.string()));
+    if (r.has_table("span")) {
+        const CaseTable& sp = r.table("span");
+        s.span_phi = sp.reals("phi");
+        s.span_re = sp.reals("re");
+        s.band_phi = sp.real("band_phi");
+        s.band_log10re = sp.real("band_log10re");
+        if (s.span_phi.empty() || s.span_phi.size() != s.span_re.size())
+            throw InputError(fmt::format("{}: span.phi and span.re must hold the same positive number of values (got {} "
+                                         "and {})",
+                                         where(file, sp, "phi"), s.span_phi.size(), s.span_re.size()));
+        for (double phi : s.span_phi)
+            if (!(phi > 0.0 && phi < 1.0))
+                throw InputError(fmt::format("{}: {} is outside (0, 1)", where(file, sp, "phi"), phi));
+    }
+    if (r.has("outside")) {
+        s.outside = r.string("outside");
+        if (!drag_registry().contains(s.outside))
+            throw InputError(fmt::format("{}: unknown outer drag law '{}'{}; known: {}", where(file, r, "outside"),
+                                         s.outside, did_you_mean(s.outside, drag_registry().names()),
+                                         join(drag_registry().names(), ", ")));
+        if (s.span_phi.empty())
+            throw InputError(fmt::format("{}: an outer law needs the table's points in [span]", where(file, r, "outside")));
+    }
     if (r.has_table("fit")) {
         const CaseTable& f = r.table("fit");
         s.source = f.string("source");
@@ -159,12 +190,22 @@ std::string fitted_law_to_toml(const FittedLawSpec& s, const std::string& header
     if (s.form == "expression") out += fmt::format("expression = {}\n", toml_string(s.expression));
     out += fmt::format("convention = {}\n", toml_string(s.convention));
     out += fmt::format("free = {}\n", toml_list(s.free));
+    if (!s.outside.empty()) out += fmt::format("# named law joined outside the table's span\noutside = {}\n", toml_string(s.outside));
     out += "# covariance of the free parameters, row-major (len(free) x len(free))\ncovariance = [";
     for (std::size_t i = 0; i < s.covariance.size(); ++i)
         out += fmt::format("{}{:.17g}", i == 0 ? "" : (i % std::max<std::size_t>(1, s.free.size()) == 0 ? ",\n  " : ", "),
                            s.covariance[i]);
     out += "]\n\n[parameters]\n";
     for (std::size_t i = 0; i < s.names.size(); ++i) out += fmt::format("{} = {:.17g}\n", s.names[i], s.values[i]);
+    auto reals = [](const std::vector<double>& v) {
+        std::string t = "[";
+        for (std::size_t i = 0; i < v.size(); ++i) t += fmt::format("{}{:.17g}", i == 0 ? "" : (i % 6 == 0 ? ",\n  " : ", "), v[i]);
+        return t + "]";
+    };
+    if (!s.span_phi.empty())
+        out += fmt::format("\n# the table's points and the band of the join to the outer law (closures/drag/fitted_drag.hpp)\n"
+                           "[span]\nphi = {}\nre = {}\nband_phi = {:.17g}\nband_log10re = {:.17g}\n",
+                           reals(s.span_phi), reals(s.span_re), s.band_phi, s.band_log10re);
     out += fmt::format("\n[range]\nphi_min = {:.17g}\nphi_max = {:.17g}\nre_min = {:.17g}\nre_max = {:.17g}\n", s.phi_min,
                        s.phi_max, s.re_min, s.re_max);
     out += fmt::format("\n[fit]\nsource = {}\ntarget = {}\nn_points = {}\nrms_rel_error = {:.10g}\n"
@@ -201,17 +242,69 @@ FittedDrag::FittedDrag(FittedLawSpec spec) {
                                              spec.names[i], params[i].name));
         impl->form = *form;
     }
+    if (!spec.span_phi.empty()) impl->span = DragSpan::hull(spec.span_phi, spec.span_re);
+    if (!spec.outside.empty()) {
+        if (spec.span_phi.empty()) throw InputError("fitted drag law: an outer law needs the table's points (span)");
+        if (!drag_registry().contains(spec.outside))
+            throw InputError(fmt::format("fitted drag law: unknown outer drag law '{}'{}", spec.outside,
+                                         did_you_mean(spec.outside, drag_registry().names())));
+        if (!(spec.band_phi > 0.0) || !(spec.band_log10re > 0.0))
+            throw InputError("fitted drag law: the band of the join must be wider than zero");
+        impl->outer = std::make_shared<const DragLaw>(drag_registry().create(spec.outside));
+    }
+    for (const auto& f : spec.free)
+        for (std::size_t i = 0; i < spec.names.size(); ++i)
+            if (spec.names[i] == f) impl->free_index.push_back(static_cast<int>(i));
     impl->spec = std::move(spec);
     impl_ = std::move(impl);
 }
 
-double FittedDrag::eval(double phi, double re) const {
-    const auto& v = impl_->spec.values;
+double FittedDrag::eval_form(double phi, double re, const double* v) const {
     if (impl_->expression) {
-        const double f = impl_->expression->eval(phi, re, v.data());
+        const double f = impl_->expression->eval(phi, re, v);
         return impl_->total_force ? (1.0 - phi) * f : f;
     }
-    return std::visit([&](const auto& f) { return f.F_d(phi, re, v.data()); }, impl_->form);
+    return std::visit([&](const auto& f) { return f.F_d(phi, re, v); }, impl_->form);
+}
+
+namespace {
+double smoothstep(double t) { return t <= 0.0 ? 0.0 : (t >= 1.0 ? 1.0 : t * t * (3.0 - 2.0 * t)); }
+}  // namespace
+
+double FittedDrag::fitted_weight(double phi, double re) const {
+    if (!impl_->outer) return 1.0;
+    const auto& s = impl_->spec;
+    return 1.0 - smoothstep(impl_->span.distance(phi, re, s.band_phi, s.band_log10re));
+}
+
+double FittedDrag::eval(double phi, double re) const {
+    const double w = fitted_weight(phi, re);
+    if (w >= 1.0) return eval_form(phi, re);
+    const double outer = impl_->outer->F_d(phi, re);
+    return w <= 0.0 ? outer : w * eval_form(phi, re) + (1.0 - w) * outer;
+}
+
+double FittedDrag::standard_error(double phi, double re) const {
+    const auto& s = impl_->spec;
+    const std::size_t n = impl_->free_index.size();
+    if (n == 0 || s.covariance.size() != n * n) return std::numeric_limits<double>::quiet_NaN();
+    const double w = fitted_weight(phi, re);
+    if (w <= 0.0) return 0.0;  // the outer law alone: no parameter of the fit enters
+    std::vector<double> p = s.values, J(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const int i = impl_->free_index[k];
+        const double h = 1e-6 * std::max(std::abs(s.values[i]), 1e-3);
+        p[i] = s.values[i] + h;
+        const double up = eval_form(phi, re, p.data());
+        p[i] = s.values[i] - h;
+        const double down = eval_form(phi, re, p.data());
+        p[i] = s.values[i];
+        J[k] = w * (up - down) / (2.0 * h);  // ∂F_d/∂p_k: only the fitted part depends on p
+    }
+    double var = 0.0;
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = 0; b < n; ++b) var += J[a] * s.covariance[a * n + b] * J[b];
+    return std::sqrt(std::max(var, 0.0));
 }
 
 DragLawInfo FittedDrag::info() const {
