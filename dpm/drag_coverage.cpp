@@ -14,12 +14,12 @@ namespace mlf::dpm {
 
 int DragCoverage::phi_bin(double phi) {
     if (!(phi > 0.0)) return 0;
-    return std::clamp(static_cast<int>(std::floor(phi / kPhiWidth)), 0, kPhiBins - 1);
+    return std::clamp(static_cast<int>(std::floor(phi / kPhiWidth + 1e-9)), 0, kPhiBins - 1);
 }
 
 int DragCoverage::re_bin(double re) {
     if (!(re > 0.0)) return 0;
-    return std::clamp(static_cast<int>(std::floor((std::log10(re) - kLogReMin) / kLogReWidth)), 0, kReBins - 1);
+    return std::clamp(static_cast<int>(std::floor((std::log10(re) - kLogReMin) / kLogReWidth + 1e-9)), 0, kReBins - 1);
 }
 
 void DragCoverage::add(double phi, double re, double impulse, bool covered) {

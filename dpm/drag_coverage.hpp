@@ -12,7 +12,7 @@
 // per particle-step, not from the bins, so it does not depend on the binning.
 //
 // Bins: φ in [0, 0.75) by 0.025 (the porosity floor keeps φ ≤ 0.75), log10 Re in [−3, 4) by 0.25;
-// values outside go to the first or last bin (Re below 10⁻³, particles at rest, to the first).
+// a value on a bin edge (to 10⁻⁹ of a bin) belongs to the bin above; values outside go to the first or last bin (Re below 10⁻³, particles at rest, to the first).
 #include <filesystem>
 #include <string>
 #include <vector>

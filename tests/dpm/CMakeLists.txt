@@ -7,6 +7,7 @@ mlf_add_test(test_granular_scenes SOURCES test_granular_scenes.cpp DEPENDS mlf::
 mlf_add_test(test_packed_bed SOURCES test_packed_bed.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 120)
 mlf_add_test(test_statistics SOURCES test_statistics.cpp DEPENDS mlf::dpm LABELS unit)
 mlf_add_test(test_dpm_scene SOURCES test_dpm_scene.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)
+mlf_add_test(test_drag_coverage SOURCES test_drag_coverage.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)
 # Every [dpm] scene of cases/ passes the strict schema and the cross-key checks.
 foreach(scene packed_bed single_bubble single_bubble_koch_hill bubbling_bed bubbling_bed_reduced bubbling_bed_reduced_2ms)
   mlf_add_cli_test(dpm_check_${scene} COMMAND check cases/dpm_${scene}.toml LABELS unit)

@@ -145,7 +145,7 @@ TEST(DpmScene, ResumeFromTheCheckpointGivesTheSameAnswer) {
     const DpmRunResult res = run_dpm_scene(s, root / "resumed", m2, true);
     EXPECT_EQ(res.gas_steps, 600);
     EXPECT_EQ(m2.json()["derived"]["dpm"]["resumed"], true);
-    for (const char* f : {"series.csv", "bubbles.csv"}) EXPECT_EQ(slurp(root / "full" / f), slurp(root / "resumed" / f)) << f;
+    for (const char* f : {"series.csv", "bubbles.csv", "drag_coverage.csv"}) EXPECT_EQ(slurp(root / "full" / f), slurp(root / "resumed" / f)) << f;
     EXPECT_EQ(full.mean_pressure_drop, res.mean_pressure_drop);
     EXPECT_EQ(full.bubble_diameter, res.bubble_diameter);
     for (const char* file : {"particles.h5", "fields.h5", "averages.h5"}) {
