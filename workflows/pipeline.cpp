@@ -166,6 +166,14 @@ void merge_stage_record(Manifest& manifest, const std::string& stage, const nloh
     for (const auto& ch : stage_json.value("model_choices", nlohmann::json::array()))
         manifest.add_choice(ch["what"].get<std::string>(), ch["choice"].get<std::string>(), ch["reason"].get<std::string>(),
                             log);
+    // The DPM's drag coverage is a finding of the whole run: derived.dpm.drag_coverage here too.
+    const auto& derived = stage_json.value("derived", nlohmann::json::object());
+    if (stage == "dpm" && derived.contains("dpm") && derived["dpm"].contains("drag_coverage")) {
+        nlohmann::json d = nlohmann::json::object();
+        for (const char* key : {"drag_coverage", "drag_coverage_against", "drag_impulse_Ns"})
+            if (derived["dpm"].contains(key)) d[key] = derived["dpm"][key];
+        manifest.set_derived("dpm", d);
+    }
 }
 
 }  // namespace

@@ -89,6 +89,22 @@ ReportSection levels_section(Manifest& manifest) {
     return section;
 }
 
+// Key numbers of the run, each with the manifest key it comes from.
+ReportSection findings_section(const Manifest& manifest) {
+    ReportSection section{"Findings", {}, {}, {}};
+    const auto& derived = manifest.json()["derived"];
+    if (derived.contains("dpm") && derived["dpm"].contains("drag_coverage")) {
+        const auto& d = derived["dpm"];
+        section.text += d["drag_coverage"].is_number()
+                            ? fmt::format("DPM drag coverage: {:.3f} of the drag impulse |F_drag| dt lies inside {} "
+                                          "(derived.dpm.drag_coverage; the map is in Stage dpm, dpm_drag_coverage.png).\n",
+                                          d["drag_coverage"].get<double>(),
+                                          d.value("drag_coverage_against", std::string("the drag law's region")))
+                            : std::string("DPM drag coverage: no drag acted in the run.\n");
+    }
+    return section;
+}
+
 }  // namespace
 
 void write_pipeline_report(const Case& c, const std::vector<StageOutcome>& outcomes, Manifest& manifest) {
@@ -99,6 +115,7 @@ void write_pipeline_report(const Case& c, const std::vector<StageOutcome>& outco
                                 o.cached ? "cached result reused" : "computed", o.wall_s, o.hash);
     for (const auto& w : manifest.json()["warnings"]) overview += "warning: " + w.get<std::string>() + "\n";
     report.add({"Stages", overview, {}, {}});
+    if (ReportSection findings = findings_section(manifest); !findings.text.empty()) report.add(findings);
     report.add({"Model choices",
                 "What the program decided for this run and why; each reason names the case key that overrides it.",
                 {},

@@ -8,6 +8,9 @@ snapshots, fields.h5 (gas porosity) and particles.h5 (positions). Writes into DP
   dpm_bubble_snapshots.png  porosity at up to four snapshot times with the particles drawn on top
   dpm_time_averaged.png   time-averaged solids fraction, granular temperature (ensemble and
                           single-particle definitions) and solids flux
+  dpm_drag_coverage.png   the drag impulse |F_drag| dt binned in (phi, log10 Re) with the region
+                          the drag law was built on (a fitted law's table points and hull, or a
+                          named law's validity box) and the covered fraction in the title
 """
 import os
 import sys
@@ -125,6 +128,53 @@ def averages_chart(out):
     mlfplot.save(fig, os.path.join(out, "plots", "dpm_time_averaged.png"))
 
 
+def coverage_chart(out):
+    import csv
+
+    c = mlfplot.read_csv_columns(os.path.join(out, "drag_coverage.csv"))
+    if c is None or c["impulse"].sum() <= 0:
+        return
+    total = c["impulse"].sum()
+    fraction = c["covered_impulse"].sum() / total
+    phi_edges = np.unique(np.concatenate([c["phi_lo"], c["phi_hi"]]))
+    y_edges = np.unique(np.concatenate([c["log10re_lo"], c["log10re_hi"]]))
+    grid = np.zeros((len(y_edges) - 1, len(phi_edges) - 1))
+    for pl, yl, v in zip(c["phi_lo"], c["log10re_lo"], c["impulse"]):
+        grid[np.searchsorted(y_edges, yl + 1e-9) - 1, np.searchsorted(phi_edges, pl + 1e-9) - 1] += v / total
+    shown = np.where(grid > 0, grid, np.nan)
+    fig, ax = plt.subplots(figsize=(7.4, 5.0))
+    from matplotlib.colors import LogNorm  # noqa: E402
+
+    positive = grid[grid > 0]
+    im = ax.pcolormesh(phi_edges, y_edges, shown, cmap="viridis",
+                       norm=LogNorm(vmin=max(positive.min(), 1e-5 * positive.max()), vmax=positive.max()))
+    fig.colorbar(im, ax=ax, label="share of the drag impulse per bin [-]")
+    region = os.path.join(out, "drag_coverage_region.csv")
+    label = "region of the law"
+    if os.path.exists(region):
+        with open(region) as f:
+            rows = list(csv.DictReader(f))
+        verts = [(float(r["phi"]), float(r["log10re"])) for r in rows if r["kind"] == "vertex"]
+        pts = [(float(r["phi"]), float(r["log10re"])) for r in rows if r["kind"] == "point"]
+        label = "hull of the table points" if pts else "validity range of the law"
+        if verts:
+            vx, vy = zip(*(verts + verts[:1]))
+            ax.plot(vx, vy, color="tab:red", linewidth=1.8, label=label)
+        if pts:
+            px, py = zip(*pts)
+            ax.scatter(px, py, marker="o", facecolors="white", edgecolors="black", s=28, zorder=5,
+                       label=f"table points ({len(pts)})")
+    ax.set_xlim(phi_edges[0], phi_edges[-1])
+    ax.set_ylim(y_edges[0], y_edges[-1])
+    ax.set_xlabel(r"solid fraction at the particle $\phi$ [-]")
+    ax.set_ylabel(r"$\log_{10}$ Re,  Re = $\rho_g d (1-\phi)|u-v|/\mu_g$")
+    ax.grid(False)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(f"DPM drag coverage = {fraction:.3f}: share of the drag impulse inside the {label}\n"
+                 "(Re below 1e-3 in the lowest row)", fontsize=9.5)
+    mlfplot.save(fig, os.path.join(out, "plots", "dpm_drag_coverage.png"))
+
+
 def main():
     out = sys.argv[1]
     s = mlfplot.read_csv_columns(os.path.join(out, "series.csv"))
@@ -132,6 +182,7 @@ def main():
         series_chart(out, s)
     snapshot_chart(out)
     averages_chart(out)
+    coverage_chart(out)
 
 
 if __name__ == "__main__":
