@@ -159,10 +159,17 @@ constexpr double kStokesRe = 0.05;
 
 std::string num(double x) { return std::isfinite(x) ? fmt::format("{:.8g}", x) : std::string("nan"); }
 
+// One standard deviation of a fitted law's F_d from its parameters' covariance (delta method,
+// closures/drag/fitted_drag.hpp); NaN for a named law or a fit without covariance.
+double sigma_of(const DragLaw& law, double phi, double re) {
+    const auto* f = std::get_if<drag::FittedDrag>(&law.variant());
+    return f ? f->standard_error(phi, re) : std::numeric_limits<double>::quiet_NaN();
+}
+
 void write_curves(const DragCompareSettings& s, const std::vector<NamedLaw>& laws, const std::vector<double>& re_values,
                   const std::vector<double>& phi_values, Manifest& manifest) {
     CsvTable by_phi;
-    by_phi.columns = {"law", "re", "phi", "F_d", "F_t", "F_d_eps2", "extrapolated"};
+    by_phi.columns = {"law", "re", "phi", "F_d", "F_t", "F_d_eps2", "extrapolated", "F_d_sigma"};
     for (const auto& l : laws)
         for (double re : re_values)
             for (int i = 0; i < s.n_phi; ++i) {
@@ -170,20 +177,21 @@ void write_curves(const DragCompareSettings& s, const std::vector<NamedLaw>& law
                 const double F_d = l.law.F_d(phi, re);
                 by_phi.rows.push_back({l.label, fmt::format("{:g}", re), fmt::format("{:.6g}", phi), num(F_d),
                                        num(F_t_from_F_d(F_d, phi)), num(F_d * (1 - phi) * (1 - phi)),
-                                       l.law.extrapolated(phi, re) ? "1" : "0"});
+                                       l.law.extrapolated(phi, re) ? "1" : "0", num(sigma_of(l.law, phi, re))});
             }
     CsvTable by_re;
-    by_re.columns = {"law", "phi", "re", "F_d", "F_t", "extrapolated"};
+    by_re.columns = {"law", "phi", "re", "F_d", "F_t", "extrapolated", "F_d_sigma"};
     for (const auto& l : laws)
         for (double phi : phi_values)
             for (int i = 0; i < s.n_re; ++i) {
                 const double re = s.re_min * std::pow(s.re_max / s.re_min, double(i) / (s.n_re - 1));
                 const double F_d = l.law.F_d(phi, re);
                 by_re.rows.push_back({l.label, fmt::format("{:g}", phi), fmt::format("{:.6g}", re), num(F_d),
-                                      num(F_t_from_F_d(F_d, phi)), l.law.extrapolated(phi, re) ? "1" : "0"});
+                                      num(F_t_from_F_d(F_d, phi)), l.law.extrapolated(phi, re) ? "1" : "0",
+                                      num(sigma_of(l.law, phi, re))});
             }
     write_csv(manifest.path("drag_vs_phi.csv"), by_phi);
-    manifest.add_file("drag_vs_phi.csv", "F_d and F_t of each law against phi at each Re");
+    manifest.add_file("drag_vs_phi.csv", "F_d and F_t of each law against phi at each Re (F_d_sigma: 1 sigma of a fit)");
     write_csv(manifest.path("drag_vs_re.csv"), by_re);
     manifest.add_file("drag_vs_re.csv", "F_d and F_t of each law against Re at each phi");
 }

@@ -5,7 +5,9 @@ deviation_points.csv, deviation_summary.csv) it adds the data with error bars to
 draws the map of each law's relative deviation over (phi, Re); with BENCH_JSON (Google Benchmark
 output of bench_drag_laws) it draws the cost of one evaluation against the RMS deviation.
 Writes RUN_DIR/plots/*.png and prints each path. Faint parts of a curve lie outside the law's
-declared validity range (for a fitted law: outside the fitted data).
+declared validity range (for a fitted law: outside the hull of its table's points). A fitted
+law's curves are shaded with a ±1σ band from the covariance of its parameters (column F_d_sigma,
+delta method).
 """
 import csv
 import json
@@ -30,9 +32,27 @@ def group(rows, *keys):
     return out
 
 
-def plot_curve(ax, xs, ys, extrap, label, style):
-    """Full line inside the law's validity range, faint line outside it (extrapolated)."""
+def sigmas(rows, scale=None):
+    """F_d_sigma of each row (NaN where absent), times scale(row) if given."""
+    out = []
+    for r in rows:
+        try:
+            s = float(r.get("F_d_sigma", "nan"))
+        except ValueError:
+            s = float("nan")
+        out.append(s * scale(r) if scale else s)
+    return out
+
+
+def plot_curve(ax, xs, ys, extrap, label, style, sigma=None):
+    """Full line inside the law's validity range, faint line outside it (extrapolated); a shaded
+    ±1σ band where sigma is given and positive (a fitted law's parameter covariance)."""
     nan = float("nan")
+    if sigma is not None and any(s > 0 for s in sigma if s == s):
+        lo = [y - s if s == s and s > 0 else nan for y, s in zip(ys, sigma)]
+        hi = [y + s if s == s and s > 0 else nan for y, s in zip(ys, sigma)]
+        ax.fill_between(xs, lo, hi, color=style["color"], alpha=0.22, linewidth=0,
+                        label=f"{label} ±1σ (parameter covariance)")
     inside = [y if not e else nan for y, e in zip(ys, extrap)]
     outside = [y if e else nan for y, e in zip(ys, extrap)]
     # Join the two pieces where they meet so the curve stays continuous.
@@ -142,6 +162,60 @@ def speed_accuracy(run_dir, plots, bench_json):
     mlfplot.save(fig, os.path.join(plots, "speed_accuracy.png"))
 
 
+def fit_band_chart(by_re, data, plots, styles):
+    """Each other law and the data relative to a fitted law, against Re at each phi, on the fitted
+    law's ±1σ band (parameter covariance, delta method): a law inside the band is one the data
+    cannot tell from the fit. Grey background: outside the hull of the table's points."""
+    import numpy as np  # noqa: E402
+
+    fitted = [law for law, rows in group(by_re, "law").items()
+              if any(s > 0 for s in sigmas(rows) if s == s)]
+    for fit in [f[0] for f in fitted]:
+        phis = list(OrderedDict.fromkeys(r["phi"] for r in by_re))
+        ncol = min(3, len(phis))
+        nrow = int(math.ceil(len(phis) / ncol))
+        fig, axes = plt.subplots(nrow, ncol, figsize=(4.4 * ncol, 3.6 * nrow + 0.6), squeeze=False, sharey=True)
+        for ax in axes.flat[len(phis):]:
+            ax.axis("off")
+        curves = group(by_re, "law", "phi")
+        for ax, phi in zip(axes.flat, phis):
+            ref = curves[(fit, phi)]
+            re = np.array([float(r["re"]) for r in ref])
+            F = np.array([float(r["F_d"]) for r in ref])
+            sig = np.nan_to_num(np.array(sigmas(ref)))
+            ext = np.array([r["extrapolated"] == "1" for r in ref])
+            ax.fill_between(re, -100 * sig / F, 100 * sig / F, color="0.55", alpha=0.45, linewidth=0,
+                            label=f"{fit} ±1σ")
+            for i in range(len(re) - 1):
+                if ext[i]:
+                    ax.axvspan(re[i], re[i + 1], color="0.9", zorder=0, linewidth=0)
+            for (law, p_), rows in curves.items():
+                if p_ != phi or law == fit:
+                    continue
+                y = [100 * (float(r["F_d"]) / f - 1) for r, f in zip(rows, F)]
+                ax.plot(re, y, color=styles[law]["color"], linestyle=styles[law]["linestyle"], linewidth=1.3,
+                        label=law)
+            pts = [r for r in data if same(r["phi_group"], phi)]
+            if pts:
+                xs = np.array([float(r["re"]) for r in pts])
+                Ff = np.interp(np.log(xs), np.log(re), F)
+                ax.errorbar(xs, 100 * (np.array([float(r["F_d"]) for r in pts]) / Ff - 1),
+                            yerr=100 * np.array([float(r["sigma_F_d"]) for r in pts]) / Ff, fmt="o", color="black",
+                            markersize=3.5, capsize=2, elinewidth=0.9, label="data (1σ)", zorder=5)
+            ax.axhline(0.0, color="black", linewidth=0.8)
+            ax.set_xscale("log")
+            ax.set_ylim(-40, 40)
+            ax.set_xlabel("Re = ρ d U_s / μ [-]")
+            ax.set_title(f"φ = {phi}")
+        for ax in axes[:, 0]:
+            ax.set_ylabel(f"F_d / F_d({fit}) − 1 [%]")
+        axes[0][0].legend(fontsize=7)
+        fig.suptitle(f"Laws and data relative to {fit}, on its ±1σ band from the parameter covariance "
+                     "(grey background: outside its table's hull)", fontsize=10)
+        name = "fit_band_" + "".join(c if c.isalnum() else "_" for c in fit) + ".png"
+        mlfplot.save(fig, os.path.join(plots, name))
+
+
 def main(run_dir, bench_json=None):
     by_phi = read(os.path.join(run_dir, "drag_vs_phi.csv"))
     by_re = read(os.path.join(run_dir, "drag_vs_re.csv"))
@@ -158,7 +232,7 @@ def main(run_dir, bench_json=None):
             continue
         phi = [float(r["phi"]) for r in rows]
         plot_curve(ax, phi, [float(r["F_d_eps2"]) for r in rows], [r["extrapolated"] == "1" for r in rows], law,
-                   styles[law])
+                   styles[law], sigmas(rows, eps2))
     ax.set_xlabel(r"solid fraction $\phi$ [-]")
     plot_data(ax, [r for r in data if same(r["re_group"], "1")], "phi", lambda r: float(r["F_d"]) * eps2(r),
               lambda r: float(r["sigma_F_d"]) * eps2(r))
@@ -175,7 +249,7 @@ def main(run_dir, bench_json=None):
                 continue
             phi = [float(r["phi"]) for r in rows]
             plot_curve(ax, phi, [float(r["F_d"]) for r in rows], [r["extrapolated"] == "1" for r in rows], law,
-                       styles[law])
+                       styles[law], sigmas(rows))
         plot_data(ax, [r for r in data if same(r["re_group"], re)], "phi", lambda r: float(r["F_d"]),
                   lambda r: float(r["sigma_F_d"]))
         ax.set_yscale("log")
@@ -198,7 +272,7 @@ def main(run_dir, bench_json=None):
                 continue
             re = [float(r["re"]) for r in rows]
             plot_curve(ax, re, [float(r["F_d"]) for r in rows], [r["extrapolated"] == "1" for r in rows], law,
-                       styles[law])
+                       styles[law], sigmas(rows))
         plot_data(ax, [r for r in data if same(r["phi_group"], phi)], "re", lambda r: float(r["F_d"]),
                   lambda r: float(r["sigma_F_d"]))
         ax.set_xscale("log")
@@ -210,6 +284,7 @@ def main(run_dir, bench_json=None):
     fig.suptitle("Drag-only normalised force against Reynolds number")
     mlfplot.save(fig, os.path.join(plots, "drag_vs_re.png"))
 
+    fit_band_chart(by_re, data, plots, styles)
     if data:
         deviation_maps(run_dir, plots)
         if bench_json:
