@@ -1,5 +1,6 @@
 // Drag tables: CSV and HDF5 reading, sigma columns, and every malformed input named by row and
 // column (InputError, exit status 2 at the command line).
+#include <cmath>
 #include <fstream>
 
 #include <H5Cpp.h>
@@ -118,6 +119,51 @@ TEST(FitSetup, BadParametersAndExpressions) {
     d.F = {2, 4};
     EXPECT_NE(error_of([&] { fit_drag(d, make_fit_setup("bvk_like", "", {}, {})); }).find("cannot determine"),
               std::string::npos);
+}
+
+}  // namespace
+}  // namespace mlf::fitting
+
+namespace mlf::fitting {
+namespace {
+
+// The standard error and the discretisation error of a row both enter its weight:
+// σ² = stderr² + disc², from the target's own columns or, for F_t, from F_d's divided by 1−φ.
+TEST(DragTable, StandardAndDiscretisationErrorsCombine) {
+    const auto both = scratch("both.csv", "phi,re,F_d,F_d_stderr,F_d_disc\n0.2,5,4.5,0.03,0.04\n0.3,5,7,0,0.5\n");
+    const DragData d = read_drag_table(both);
+    ASSERT_TRUE(d.weighted());
+    EXPECT_DOUBLE_EQ(d.sigma[0], 0.05);  // hypot(0.03, 0.04)
+    EXPECT_DOUBLE_EQ(d.sigma[1], 0.5);   // one realisation, a resolution pair
+    const auto disc = scratch("disc.csv", "phi,re,F_d,F_t,F_d_disc\n0.2,5,4.5,5.625,0.1\n");
+    EXPECT_DOUBLE_EQ(read_drag_table(disc).sigma[0], 0.1);
+    EXPECT_DOUBLE_EQ(read_drag_table(disc, "F_t").sigma[0], 0.1 / 0.8);
+    // No error column at all: unweighted (and logged), still fitted.
+    const auto none = scratch("none.csv", "phi,re,F_d\n0.2,5,4.5\n0.3,5,7\n");
+    EXPECT_FALSE(read_drag_table(none).weighted());
+    const auto neg = scratch("negdisc.csv", "phi,re,F_d,F_d_disc\n0.2,5,4.5,-0.1\n");
+    const std::string msg = error_of([&] { read_drag_table(neg); });
+    EXPECT_NE(msg.find("F_d_disc"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("row 1"), std::string::npos) << msg;
+}
+
+// A constant fitted to three rows is their weighted mean Σ(y/σ²)/Σ(1/σ²), with variance 1/Σ(1/σ²)
+// (known σ, no rescaling): y = 1, 2, 4 with σ² = 0.1² + 0, 0.3² + 0.4², 0 + 1² → 112/105, 1/105.
+TEST(DragTable, CombinedErrorsWeightTheFit) {
+    const auto t = scratch("mean.csv", "phi,re,F_d,F_d_stderr,F_d_disc\n0.2,5,1,0.1,0\n0.3,5,2,0.3,0.4\n0.4,5,4,0,1\n");
+    DragFitSetup setup = make_fit_setup("", "a + 0*phi", {"a=1"}, {});
+    setup.folds = 0;
+    const DragFitResult r = fit_drag(read_drag_table(t), setup);
+    ASSERT_TRUE(r.weighted);
+    EXPECT_NEAR(r.free_values[0], 112.0 / 105.0, 1e-8);
+    ASSERT_TRUE(r.covariance_ok);
+    EXPECT_NEAR(r.standard_errors[0], std::sqrt(1.0 / 105.0), 1e-8);
+    // Unweighted (no error columns): relative residuals; the minimiser of Σ((a − y)/y)² is
+    // Σ(1/y)/Σ(1/y²) = (1 + 1/2 + 1/4)/(1 + 1/4 + 1/16).
+    const auto u = scratch("mean_u.csv", "phi,re,F_d\n0.2,5,1\n0.3,5,2\n0.4,5,4\n");
+    const DragFitResult ru = fit_drag(read_drag_table(u), setup);
+    EXPECT_FALSE(ru.weighted);
+    EXPECT_NEAR(ru.free_values[0], 1.75 / 1.3125, 1e-8);
 }
 
 }  // namespace

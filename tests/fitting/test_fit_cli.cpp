@@ -116,6 +116,15 @@ TEST(FitCli, BadInputsExitWithStatus2) {
     expect_bad_input("fit drag /nonexistent.csv --form bvk_like", "does not exist");
     const CmdResult e = mlf("drag eval fitted:/nonexistent/law.toml --phi 0.3 --re 1");
     EXPECT_EQ(e.status, 2);
+    // An outer law that does not exist: on the command line, and in a case file with file:line.
+    expect_bad_input("fit drag " + kTable + " --form bvk_like --outside bvx", "bvk");
+    const auto c = scratch("bad_outside.toml", "[fit]\ntable = \"" + kTable +
+                                                   "\"\nform = \"bvk_like\"\noutside = \"bvx\"\n");
+    const CmdResult k = mlf("check " + c.string());
+    EXPECT_EQ(k.status, 2) << k.err;
+    EXPECT_NE(k.err.find(c.string() + ":4"), std::string::npos) << k.err;
+    EXPECT_NE(k.err.find("did you mean"), std::string::npos) << k.err;
+    EXPECT_NE(k.err.find("bvk"), std::string::npos) << k.err;
 }
 
 TEST(FitCli, CasesRunAndCompareWithData) {
