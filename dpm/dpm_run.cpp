@@ -201,7 +201,7 @@ nlohmann::json write_drag_coverage(const DragCoverage& c, const DragLaw& law, co
                                                    law.range().re_min, law.range().re_max);
     const double f = c.fraction();
     if (std::isfinite(f)) {
-        spdlog::info("dpm: drag coverage {:.3f} (fraction of the drag impulse inside {})", f, against);
+        spdlog::info("dpm: drag coverage {:.3g} (fraction of the drag impulse inside {})", f, against);
         if (f < 0.9)
             m.add_warning(fmt::format("dpm: only {:.1f} % of the drag impulse lies inside {}; the rest used {}", 100 * f,
                                       against, hull ? "the join to the outer law (extrapolated)" : "the law outside its range"));

@@ -96,7 +96,7 @@ ReportSection findings_section(const Manifest& manifest) {
     if (derived.contains("dpm") && derived["dpm"].contains("drag_coverage")) {
         const auto& d = derived["dpm"];
         section.text += d["drag_coverage"].is_number()
-                            ? fmt::format("DPM drag coverage: {:.3f} of the drag impulse |F_drag| dt lies inside {} "
+                            ? fmt::format("DPM drag coverage: {:.3g} of the drag impulse |F_drag| dt lies inside {} "
                                           "(derived.dpm.drag_coverage; the map is in Stage dpm, dpm_drag_coverage.png).\n",
                                           d["drag_coverage"].get<double>(),
                                           d.value("drag_coverage_against", std::string("the drag law's region")))

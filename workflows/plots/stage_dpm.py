@@ -170,7 +170,7 @@ def coverage_chart(out):
     ax.set_ylabel(r"$\log_{10}$ Re,  Re = $\rho_g d (1-\phi)|u-v|/\mu_g$")
     ax.grid(False)
     ax.legend(loc="upper right", fontsize=8)
-    ax.set_title(f"DPM drag coverage = {fraction:.3f}: share of the drag impulse inside the {label}\n"
+    ax.set_title(f"DPM drag coverage = {fraction:.3g}: share of the drag impulse inside the {label}\n"
                  "(Re below 1e-3 in the lowest row)", fontsize=9.5)
     mlfplot.save(fig, os.path.join(out, "plots", "dpm_drag_coverage.png"))
 
