@@ -162,57 +162,64 @@ def speed_accuracy(run_dir, plots, bench_json):
     mlfplot.save(fig, os.path.join(plots, "speed_accuracy.png"))
 
 
-def fit_band_chart(by_re, data, plots, styles):
-    """Each other law and the data relative to a fitted law, against Re at each phi, on the fitted
-    law's ±1σ band (parameter covariance, delta method): a law inside the band is one the data
-    cannot tell from the fit. Grey background: outside the hull of the table's points."""
+def fit_band_chart(curves_rows, data, plots, styles, x_key, panel_key, data_group, suffix):
+    """Each other law and the data relative to a fitted law, against x_key ("re" or "phi") in one
+    panel per panel_key value, on the fitted law's ±1σ band (parameter covariance, delta method):
+    a law inside the band is one the data cannot tell from the fit. Grey background: outside the
+    hull of the table's points. Drawn only where the band is not zero somewhere."""
     import numpy as np  # noqa: E402
 
-    fitted = [law for law, rows in group(by_re, "law").items()
-              if any(s > 0 for s in sigmas(rows) if s == s)]
-    for fit in [f[0] for f in fitted]:
-        phis = list(OrderedDict.fromkeys(r["phi"] for r in by_re))
-        ncol = min(3, len(phis))
-        nrow = int(math.ceil(len(phis) / ncol))
-        fig, axes = plt.subplots(nrow, ncol, figsize=(4.4 * ncol, 3.6 * nrow + 0.6), squeeze=False, sharey=True)
-        for ax in axes.flat[len(phis):]:
+    curves = group(curves_rows, "law", panel_key)
+    fitted = OrderedDict()
+    for (law, panel), rows in curves.items():
+        if any(s > 0 for s in sigmas(rows) if s == s):
+            fitted.setdefault(law, []).append(panel)
+    for fit, panels in fitted.items():
+        ncol = min(3, len(panels))
+        nrow = int(math.ceil(len(panels) / ncol))
+        fig, axes = plt.subplots(nrow, ncol, figsize=(max(4.4 * ncol, 6.4), 3.6 * nrow + 0.9), squeeze=False,
+                                 sharey=True)
+        for ax in axes.flat[len(panels):]:
             ax.axis("off")
-        curves = group(by_re, "law", "phi")
-        for ax, phi in zip(axes.flat, phis):
-            ref = curves[(fit, phi)]
-            re = np.array([float(r["re"]) for r in ref])
+        for ax, panel in zip(axes.flat, panels):
+            ref = curves[(fit, panel)]
+            x = np.array([float(r[x_key]) for r in ref])
             F = np.array([float(r["F_d"]) for r in ref])
             sig = np.nan_to_num(np.array(sigmas(ref)))
             ext = np.array([r["extrapolated"] == "1" for r in ref])
-            ax.fill_between(re, -100 * sig / F, 100 * sig / F, color="0.55", alpha=0.45, linewidth=0,
+            ax.fill_between(x, -100 * sig / F, 100 * sig / F, color="0.55", alpha=0.45, linewidth=0,
                             label=f"{fit} ±1σ")
-            for i in range(len(re) - 1):
+            for i in range(len(x) - 1):
                 if ext[i]:
-                    ax.axvspan(re[i], re[i + 1], color="0.9", zorder=0, linewidth=0)
+                    ax.axvspan(x[i], x[i + 1], color="0.9", zorder=0, linewidth=0)
             for (law, p_), rows in curves.items():
-                if p_ != phi or law == fit:
+                if p_ != panel or law == fit:
                     continue
                 y = [100 * (float(r["F_d"]) / f - 1) for r, f in zip(rows, F)]
-                ax.plot(re, y, color=styles[law]["color"], linestyle=styles[law]["linestyle"], linewidth=1.3,
+                ax.plot(x, y, color=styles[law]["color"], linestyle=styles[law]["linestyle"], linewidth=1.3,
                         label=law)
-            pts = [r for r in data if same(r["phi_group"], phi)]
+            pts = [r for r in data if same(r[data_group], panel)]
             if pts:
-                xs = np.array([float(r["re"]) for r in pts])
-                Ff = np.interp(np.log(xs), np.log(re), F)
+                xs = np.array([float(r[x_key]) for r in pts])
+                Ff = np.interp(np.log(xs), np.log(x), F) if x_key == "re" else np.interp(xs, x, F)
                 ax.errorbar(xs, 100 * (np.array([float(r["F_d"]) for r in pts]) / Ff - 1),
                             yerr=100 * np.array([float(r["sigma_F_d"]) for r in pts]) / Ff, fmt="o", color="black",
                             markersize=3.5, capsize=2, elinewidth=0.9, label="data (1σ)", zorder=5)
             ax.axhline(0.0, color="black", linewidth=0.8)
-            ax.set_xscale("log")
+            if x_key == "re":
+                ax.set_xscale("log")
+                ax.set_xlabel("Re = ρ d U_s / μ [-]")
+                ax.set_title(f"φ = {panel}")
+            else:
+                ax.set_xlabel(r"solid fraction $\phi$ [-]")
+                ax.set_title(f"Re = {panel}")
             ax.set_ylim(-40, 40)
-            ax.set_xlabel("Re = ρ d U_s / μ [-]")
-            ax.set_title(f"φ = {phi}")
         for ax in axes[:, 0]:
             ax.set_ylabel(f"F_d / F_d({fit}) − 1 [%]")
         axes[0][0].legend(fontsize=7)
-        fig.suptitle(f"Laws and data relative to {fit}, on its ±1σ band from the parameter covariance "
+        fig.suptitle(f"Laws and data relative to {fit}, on its ±1σ band from the parameter covariance\n"
                      "(grey background: outside its table's hull)", fontsize=10)
-        name = "fit_band_" + "".join(c if c.isalnum() else "_" for c in fit) + ".png"
+        name = "fit_band_" + "".join(c if c.isalnum() else "_" for c in fit) + suffix + ".png"
         mlfplot.save(fig, os.path.join(plots, name))
 
 
@@ -284,7 +291,8 @@ def main(run_dir, bench_json=None):
     fig.suptitle("Drag-only normalised force against Reynolds number")
     mlfplot.save(fig, os.path.join(plots, "drag_vs_re.png"))
 
-    fit_band_chart(by_re, data, plots, styles)
+    fit_band_chart(by_re, data, plots, styles, "re", "phi", "phi_group", "_vs_re")
+    fit_band_chart(by_phi, data, plots, styles, "phi", "re", "re_group", "_vs_phi")
     if data:
         deviation_maps(run_dir, plots)
         if bench_json:
