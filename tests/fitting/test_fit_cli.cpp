@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -161,6 +162,32 @@ TEST(FitCli, CasesRunAndCompareWithData) {
     EXPECT_LT(rms["fitted:drag_law"], rms["bvk"] + 0.005);
     EXPECT_GT(rms["tenneti"], 0.10);
     EXPECT_TRUE(std::filesystem::exists(cmp / "deviation_summary.md"));
+    // The fitted law's curves carry its 1σ from the parameter covariance: inside the table's hull
+    // positive and small (36 points, 3 % noise), beyond the join's band zero; named laws have none.
+    std::ifstream curves(cmp / "drag_vs_re.csv");
+    std::getline(curves, line);
+    EXPECT_NE(line.find("F_d_sigma"), std::string::npos) << line;
+    int inside = 0, beyond = 0;
+    while (std::getline(curves, line)) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+        ASSERT_EQ(f.size(), 7u) << line;
+        const double re = std::stod(f[2]), F = std::stod(f[3]);
+        if (f[0] == "bvk") EXPECT_EQ(f[6], "nan");
+        if (f[0] != "fitted:drag_law" || f[1] != "0.3") continue;
+        const double sigma = std::stod(f[6]);
+        if (re > 2 && re < 200) {
+            EXPECT_GT(sigma, 0.0) << line;
+            EXPECT_LT(sigma, 0.05 * F) << line;
+            ++inside;
+        } else if (re < 0.3) {
+            EXPECT_EQ(sigma, 0.0) << line;  // more than half a decade below the table's Re = 1
+            ++beyond;
+        }
+    }
+    EXPECT_GT(inside, 10);
+    EXPECT_GT(beyond, 3);
     // Bad data for compare: exit 2.
     const auto neg = scratch("neg.csv", "phi,re,F_d\n0.1,1,2\n-0.2,1,4\n");
     EXPECT_EQ(mlf("drag compare --data " + neg.string() + " --laws bvk --no-plots --out " + cmp.string()).status, 2);
