@@ -4,8 +4,8 @@
 // Every gas step, each particle adds its drag impulse |F_drag,i| Δt_gas (the drag of
 // dpm/coupling.hpp, without the pressure-gradient force, held over the DEM sub-steps) at the
 // (φ_i, Re_i) the drag law was evaluated with: φ_i the solid fraction at the particle and
-// Re_i = ρ_g d (1−φ_i)|u_i − v_i|/μ_g (superficial slip, REFERENCE.md §1 of the project's
-// conventions, docs/fitting.md). The impulse is binned in (φ, log10 Re) and
+// Re_i = ρ_g d (1−φ_i)|u_i − v_i|/μ_g (superficial slip, the closure interface of
+// closures/drag_law.hpp; docs/fitting.md). The impulse is binned in (φ, log10 Re) and
 //   coverage = Σ impulse where the law is not extrapolated / Σ impulse,
 // "not extrapolated" being DragLaw::extrapolated: inside the table's hull for a fitted law, inside
 // the declared validity box for a named one (closures/drag/drag_span.hpp). The fraction is summed
