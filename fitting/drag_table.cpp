@@ -54,6 +54,12 @@ void combine_errors(DragData& d, const std::string& target, Column&& column) {
                      d.source, join(used, " and "));
         d.sigma.clear();
     } else {
+        for (std::size_t i = 0; i < d.sigma.size(); ++i)
+            if (d.sigma[i] == 0.0)
+                throw InputError(fmt::format("{}: row {}: {} zero while other rows have an error; a weighted fit needs "
+                                             "a sigma on every row (measure it, or drop the error columns to fit "
+                                             "unweighted)",
+                                             d.source, i + 1, join(used, " and ")));
         spdlog::info("{}: weights 1/sigma^2 with sigma^2 = {}", d.source,
                      used.size() == 2 ? used[0] + "^2 + " + used[1] + "^2" : used[0] + "^2");
     }

@@ -141,6 +141,10 @@ TEST(DragTable, StandardAndDiscretisationErrorsCombine) {
     // No error column at all: unweighted (and logged), still fitted.
     const auto none = scratch("none.csv", "phi,re,F_d\n0.2,5,4.5\n0.3,5,7\n");
     EXPECT_FALSE(read_drag_table(none).weighted());
+    // Some rows with an error, one without: refused, naming the row.
+    const auto part = scratch("part.csv", "phi,re,F_d,F_d_stderr,F_d_disc\n0.2,5,4.5,0.03,0\n0.3,5,7,0,0\n");
+    const std::string pm = error_of([&] { read_drag_table(part); });
+    EXPECT_NE(pm.find("row 2"), std::string::npos) << pm;
     const auto neg = scratch("negdisc.csv", "phi,re,F_d,F_d_disc\n0.2,5,4.5,-0.1\n");
     const std::string msg = error_of([&] { read_drag_table(neg); });
     EXPECT_NE(msg.find("F_d_disc"), std::string::npos) << msg;
