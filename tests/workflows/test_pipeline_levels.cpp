@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <fcntl.h>
@@ -137,6 +138,15 @@ TEST_F(PipelineLevels, ReportNamesEveryFileItShows) {
     }
     EXPECT_TRUE(levels_chart) << "no DPM-against-TFM chart in the report";
     EXPECT_TRUE(dpm_chart) << "no DPM chart in the report";
+    // The drag coverage: the map among the charts, the number in the findings and in the run's
+    // manifest, equal to the dpm stage's own record.
+    EXPECT_NE(html.find("dpm/plots/dpm_drag_coverage.png"), std::string::npos);
+    const auto stage = read_json(run_ / "dpm" / "manifest.json")["derived"]["dpm"];
+    const auto top = read_json(run_ / "manifest.json")["derived"]["dpm"];
+    ASSERT_TRUE(stage["drag_coverage"].is_number());
+    EXPECT_EQ(top["drag_coverage"], stage["drag_coverage"]);
+    EXPECT_NE(html.find(fmt::format("DPM drag coverage: {:.3g}", stage["drag_coverage"].get<double>())),
+              std::string::npos);
 }
 
 TEST_F(PipelineLevels, UnchangedRerunIsCachedAndADpmChangeRerunsDownstreamOnly) {
