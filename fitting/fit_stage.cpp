@@ -217,12 +217,20 @@ DragFitResult run_fit_stage(const FitSettings& s, Manifest& manifest) {
     write_csv(manifest.path("fit_residuals.csv"), res);
     manifest.add_file("fit_residuals.csv", "data, fitted F_d and relative error per point");
     for (const auto& w : r.warnings) manifest.add_warning("fit: " + w);
+    if (!setup.outside.empty())
+        manifest.add_choice("fit.outside", setup.outside,
+                            fmt::format("the fitted form holds inside the hull of the table's {} points in (phi, log10 Re); "
+                                        "outside it the law joins {} over a C1 band of 0.05 in phi or half a decade in Re "
+                                        "([fit] outside names another law)",
+                                        data.size(), setup.outside));
     warn_on_discontinuity(manifest.path(s.out), *std::max_element(data.re.begin(), data.re.end()), manifest);
     manifest.set_derived("fit", {{"rms_rel_error", r.rms_rel_error},
                                  {"max_rel_error", r.max_rel_error},
                                  {"cv_rms_rel_error", finite_or_null(r.cv_rms_rel_error)},
                                  {"reduced_chi2", r.reduced_chi2},
-                                 {"n_points", r.n_points}});
+                                 {"n_points", r.n_points},
+                                 {"weighted", r.weighted},
+                                 {"outside", setup.outside}});
     spdlog::info("fit: {} on {} points, RMS rel. error {:.3f} %, law written to {}", setup.form, r.n_points,
                  100 * r.rms_rel_error, manifest.path(s.out).string());
     manifest.save();

@@ -214,6 +214,7 @@ TEST(FittedJoin, LawFileRoundTripAndUnknownOuterLaw) {
         EXPECT_NE(msg.find(bad.string() + ":" + std::to_string(line) + ": outside"), std::string::npos) << msg;
         EXPECT_NE(msg.find("bvk"), std::string::npos) << msg;
     }
+    std::filesystem::remove_all(file.parent_path());
 }
 
 }  // namespace
