@@ -37,6 +37,15 @@ void add_fit_schema(CaseSchema& schema) {
         .default_value(0.0)
         .min(0.0);
     t.key("folds", ValueType::Integer, "k of the k-fold cross-validation (0: off)").default_value(std::int64_t{5}).min(0).max(1000);
+    t.key("outside", ValueType::String,
+          "named law (mlf drag list) the fitted law joins outside the table's hull (closures/drag/fitted_drag.hpp)")
+        .default_value(std::string("bvk"))
+        .check([](const CaseValue& v) {
+            const auto& s = std::get<std::string>(v);
+            return drag_registry().contains(s) ? std::string()
+                                               : fmt::format("unknown drag law '{}'{}", s,
+                                                             did_you_mean(s, drag_registry().names()));
+        });
     t.key("out", ValueType::String, "law file, relative to the run folder").default_value(std::string("drag_law.toml"));
 }
 
@@ -55,6 +64,7 @@ FitSettings fit_settings_from_case(const CaseTable& c) {
     s.loss_scale = c.real("loss_scale");
     s.folds = static_cast<int>(c.integer("folds"));
     s.out = c.string("out");
+    s.outside = c.string("outside");
     return s;
 }
 
@@ -65,6 +75,10 @@ DragFitSetup make_fit_setup(const FitSettings& s) {
     setup.loss = s.loss;
     setup.loss_scale = s.loss_scale;
     setup.folds = s.folds;
+    if (!s.outside.empty() && !drag_registry().contains(s.outside))
+        throw InputError(fmt::format("unknown outer drag law '{}'{}; known: {}", s.outside,
+                                     did_you_mean(s.outside, drag_registry().names()), join(drag_registry().names(), ", ")));
+    setup.outside = s.outside;
     return setup;
 }
 
@@ -203,12 +217,20 @@ DragFitResult run_fit_stage(const FitSettings& s, Manifest& manifest) {
     write_csv(manifest.path("fit_residuals.csv"), res);
     manifest.add_file("fit_residuals.csv", "data, fitted F_d and relative error per point");
     for (const auto& w : r.warnings) manifest.add_warning("fit: " + w);
+    if (!setup.outside.empty())
+        manifest.add_choice("fit.outside", setup.outside,
+                            fmt::format("the fitted form holds inside the hull of the table's {} points in (phi, log10 Re); "
+                                        "outside it the law joins {} over a C1 band of 0.05 in phi or half a decade in Re "
+                                        "([fit] outside names another law)",
+                                        data.size(), setup.outside));
     warn_on_discontinuity(manifest.path(s.out), *std::max_element(data.re.begin(), data.re.end()), manifest);
     manifest.set_derived("fit", {{"rms_rel_error", r.rms_rel_error},
                                  {"max_rel_error", r.max_rel_error},
                                  {"cv_rms_rel_error", finite_or_null(r.cv_rms_rel_error)},
                                  {"reduced_chi2", r.reduced_chi2},
-                                 {"n_points", r.n_points}});
+                                 {"n_points", r.n_points},
+                                 {"weighted", r.weighted},
+                                 {"outside", setup.outside}});
     spdlog::info("fit: {} on {} points, RMS rel. error {:.3f} %, law written to {}", setup.form, r.n_points,
                  100 * r.rms_rel_error, manifest.path(s.out).string());
     manifest.save();

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -116,6 +117,15 @@ TEST(FitCli, BadInputsExitWithStatus2) {
     expect_bad_input("fit drag /nonexistent.csv --form bvk_like", "does not exist");
     const CmdResult e = mlf("drag eval fitted:/nonexistent/law.toml --phi 0.3 --re 1");
     EXPECT_EQ(e.status, 2);
+    // An outer law that does not exist: on the command line, and in a case file with file:line.
+    expect_bad_input("fit drag " + kTable + " --form bvk_like --outside bvx", "bvk");
+    const auto c = scratch("bad_outside.toml", "[fit]\ntable = \"" + kTable +
+                                                   "\"\nform = \"bvk_like\"\noutside = \"bvx\"\n");
+    const CmdResult k = mlf("check " + c.string());
+    EXPECT_EQ(k.status, 2) << k.err;
+    EXPECT_NE(k.err.find(c.string() + ":4"), std::string::npos) << k.err;
+    EXPECT_NE(k.err.find("did you mean"), std::string::npos) << k.err;
+    EXPECT_NE(k.err.find("bvk"), std::string::npos) << k.err;
 }
 
 TEST(FitCli, CasesRunAndCompareWithData) {
@@ -152,6 +162,32 @@ TEST(FitCli, CasesRunAndCompareWithData) {
     EXPECT_LT(rms["fitted:drag_law"], rms["bvk"] + 0.005);
     EXPECT_GT(rms["tenneti"], 0.10);
     EXPECT_TRUE(std::filesystem::exists(cmp / "deviation_summary.md"));
+    // The fitted law's curves carry its 1σ from the parameter covariance: inside the table's hull
+    // positive and small (36 points, 3 % noise), beyond the join's band zero; named laws have none.
+    std::ifstream curves(cmp / "drag_vs_re.csv");
+    std::getline(curves, line);
+    EXPECT_NE(line.find("F_d_sigma"), std::string::npos) << line;
+    int inside = 0, beyond = 0;
+    while (std::getline(curves, line)) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+        ASSERT_EQ(f.size(), 7u) << line;
+        const double re = std::stod(f[2]), F = std::stod(f[3]);
+        if (f[0] == "bvk") EXPECT_EQ(f[6], "nan");
+        if (f[0] != "fitted:drag_law" || f[1] != "0.3") continue;
+        const double sigma = std::stod(f[6]);
+        if (re > 2 && re < 200) {
+            EXPECT_GT(sigma, 0.0) << line;
+            EXPECT_LT(sigma, 0.05 * F) << line;
+            ++inside;
+        } else if (re < 0.3) {
+            EXPECT_EQ(sigma, 0.0) << line;  // more than half a decade below the table's Re = 1
+            ++beyond;
+        }
+    }
+    EXPECT_GT(inside, 10);
+    EXPECT_GT(beyond, 3);
     // Bad data for compare: exit 2.
     const auto neg = scratch("neg.csv", "phi,re,F_d\n0.1,1,2\n-0.2,1,4\n");
     EXPECT_EQ(mlf("drag compare --data " + neg.string() + " --laws bvk --no-plots --out " + cmp.string()).status, 2);
