@@ -1,7 +1,10 @@
 mlf_add_module(dpm
   SOURCES
     particles.cpp
+    contact/families.cpp
+    contact/normal_hertz.cpp
     contact_model.cpp
+    domain/domain.cpp
     neighbor_list.cpp
     dem_system.cpp
     bed_builder.cpp
@@ -10,7 +13,6 @@ mlf_add_module(dpm
     cfd_dem.cpp
     benchmark.cpp
     statistics.cpp
-    periodic_dem.cpp
     granular_scenes.cpp
     granular_campaign.cpp
     checkpoint.cpp

@@ -50,7 +50,14 @@ void NeighborList::save(Hdf5File& f, const std::string& g) const {
     put_int(f, g + "/neighbors", neighbors_);
     put(f, g + "/history", history_, "m");
     put(f, g + "/x0", x0_, "m"), put(f, g + "/y0", y0_, "m"), put(f, g + "/z0", z0_, "m");
+    if (!shifts_.empty()) {
+        std::vector<std::int64_t> s(3 * shifts_.size());
+        for (std::size_t k = 0; k < shifts_.size(); ++k)
+            s[3 * k] = shifts_[k].x, s[3 * k + 1] = shifts_[k].y, s[3 * k + 2] = shifts_[k].z;
+        f.write(g + "/shifts", std::span<const std::int64_t>(s), Shape{s.size()}, "1");
+    }
     f.set_attribute(g, "builds", static_cast<std::int64_t>(builds_));
+    f.set_attribute(g, "offset_at_build", offset_at_build_);
 }
 
 void NeighborList::load(const Hdf5File& f, const std::string& g) {
@@ -59,7 +66,20 @@ void NeighborList::load(const Hdf5File& f, const std::string& g) {
     get(f, g + "/history", history_, 3 * neighbors_.size());
     const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
     get(f, g + "/x0", x0_, n), get(f, g + "/y0", y0_, n), get(f, g + "/z0", z0_, n);
+    shifts_.clear();
+    if (periodic_[0] || periodic_[1] || periodic_[2]) {
+        std::vector<std::int64_t> s;
+        get_int(f, g + "/shifts", s);
+        if (s.size() != 3 * neighbors_.size())
+            throw InputError(fmt::format("checkpoint {}: {}/shifts holds {} values, expected {}", f.path().string(), g,
+                                         s.size(), 3 * neighbors_.size()));
+        shifts_.resize(neighbors_.size());
+        for (std::size_t k = 0; k < shifts_.size(); ++k)
+            shifts_[k] = {static_cast<std::int8_t>(s[3 * k]), static_cast<std::int8_t>(s[3 * k + 1]),
+                          static_cast<std::int8_t>(s[3 * k + 2])};
+    }
     builds_ = f.integer_attribute(g, "builds");
+    offset_at_build_ = f.real_attribute(g, "offset_at_build");
 }
 
 void DemSystem::save(Hdf5File& f, const std::string& g) const {
@@ -73,6 +93,8 @@ void DemSystem::save(Hdf5File& f, const std::string& g) const {
     f.set_attribute(g, "steps", static_cast<std::int64_t>(counters_.steps));
     f.set_attribute(g, "rebuilds", static_cast<std::int64_t>(counters_.rebuilds));
     f.set_attribute(g, "max_overlap_fraction", counters_.max_overlap_fraction);
+    f.set_attribute(g, "wrap_impulse_x", counters_.wrap_impulse_x);
+    f.set_attribute(g, "lees_edwards_periods", periods_);
 }
 
 void DemSystem::restore(const Hdf5File& f, const std::string& g) {
@@ -88,9 +110,7 @@ void DemSystem::restore(const Hdf5File& f, const std::string& g) {
         if (s < 0 || s >= static_cast<std::int32_t>(species_.size()))
             throw InputError(fmt::format("checkpoint {}: species index {} outside the scene's {} species",
                                          f.path().string(), s, species_.size()));
-    double d_max = 0.0;
-    for (const auto& s : species_) d_max = std::max(d_max, s.diameter);
-    list_.configure(settings_.skin_fraction * d_max, d_max, settings_.box_lo.data(), settings_.box_hi.data(), n);
+    configure_list();
     list_.load(f, g + "/list");
     get(f, g + "/wall_history", wall_history_, 18 * n);
     for (auto& v : pred_) v.assign(n, 0.0);
@@ -98,6 +118,9 @@ void DemSystem::restore(const Hdf5File& f, const std::string& g) {
     counters_.steps = f.integer_attribute(g, "steps");
     counters_.rebuilds = f.integer_attribute(g, "rebuilds");
     counters_.max_overlap_fraction = f.real_attribute(g, "max_overlap_fraction");
+    counters_.wrap_impulse_x = f.real_attribute(g, "wrap_impulse_x");
+    periods_ = f.real_attribute(g, "lees_edwards_periods");
+    set_time(time_);
 }
 
 void GasPhase::save(Hdf5File& f, const std::string& g) const {

@@ -9,6 +9,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/strings.hpp"
+#include "dpm/contact/families.hpp"
 
 namespace mlf::dpm {
 
@@ -66,15 +67,35 @@ double restitution_from_damping(double k_n, double m_eff, double eta_n, ContactE
 }
 
 namespace {
-ContactCoefficients make_coefficients(const MaterialPairParams& p, double m_eff, ContactEnd end) {
+ContactCoefficients make_coefficients(const MaterialPairParams& p, double m_eff, double r_eff,
+                                      const ContactModelChoice& model, const ContactFamilies& f) {
     ContactCoefficients c;
-    c.k_n = p.k_n;
     c.m_eff = m_eff;
-    c.eta_n = damping_from_restitution(p.k_n, m_eff, p.e_n, end);
-    c.k_t = p.k_t_ratio * p.k_n;
-    c.eta_t = p.eta_t_ratio * c.eta_n;
+    c.r_eff = r_eff;
     c.mu = p.friction;
-    c.t_c = collision_time(p.k_n, m_eff, c.eta_n, end);
+    c.mu_r = p.rolling_friction;
+    c.eta_t_ratio = p.eta_t_ratio;
+    if (f.normal == NormalKind::Linear) {
+        c.k_n = p.k_n;
+        c.eta_n = damping_from_restitution(p.k_n, m_eff, p.e_n, model.end);
+        c.k_t = p.k_t_ratio * p.k_n;
+        c.eta_t = p.eta_t_ratio * c.eta_n;
+        c.t_c = collision_time(p.k_n, m_eff, c.eta_n, model.end);
+        return c;
+    }
+    const double E = p.youngs_modulus, nu = p.poisson_ratio;
+    const double e_star = E / (2.0 * (1.0 - nu * nu));
+    const double g_star = E / (4.0 * (2.0 - nu) * (1.0 + nu));
+    c.hertz_k = 4.0 / 3.0 * e_star * std::sqrt(r_eff);
+    c.mindlin_k = 8.0 * g_star * std::sqrt(r_eff);
+    const bool clip = model.end == ContactEnd::Force;
+    const double alpha = hertz_damping_for_restitution(p.e_n, clip);
+    c.hertz_damping = alpha * std::sqrt(m_eff * c.hertz_k);
+    const double v = model.impact_speed;
+    const double x_s = std::pow(m_eff * v * v / c.hertz_k, 0.4);
+    c.t_c = hertz_collision(alpha, clip).duration * x_s / v;
+    // Linear-equivalent stiffness at the characteristic overlap (k_n for messages and tests).
+    c.k_n = 1.5 * c.hertz_k * std::sqrt(x_s);
     return c;
 }
 }  // namespace
@@ -82,18 +103,34 @@ ContactCoefficients make_coefficients(const MaterialPairParams& p, double m_eff,
 ContactTable::ContactTable(const std::vector<Species>& species, const std::vector<std::string>& materials,
                            const std::vector<std::pair<std::pair<std::string, std::string>, MaterialPairParams>>& pairs,
                            ContactEnd end)
-    : ns_(static_cast<int>(species.size())), end_(end) {
+    : ContactTable(species, materials, pairs, ContactModelChoice{ContactModelNames{}, end, 1.0}) {}
+
+ContactTable::ContactTable(const std::vector<Species>& species, const std::vector<std::string>& materials,
+                           const std::vector<std::pair<std::pair<std::string, std::string>, MaterialPairParams>>& pairs,
+                           const ContactModelChoice& model)
+    : ns_(static_cast<int>(species.size())),
+      choice_(model),
+      families_(resolve_contact_families(model.names, model.end == ContactEnd::Force)) {
     auto find = [&](const std::string& a, const std::string& b) -> const MaterialPairParams& {
         for (const auto& [names, params] : pairs)
             if ((names.first == a && names.second == b) || (names.first == b && names.second == a)) return params;
         throw InputError(fmt::format("contact parameters for the material pair ({}, {}) are missing", a, b));
     };
+    const bool hertz = families_.normal == NormalKind::Hertz;
+    if (hertz && !(model.impact_speed > 0.0))
+        throw InputError(fmt::format("contact: impact_speed = {} m/s must be positive (it sets the Hertz collision time)",
+                                     model.impact_speed));
     for (const auto& [names, params] : pairs) {
-        if (!(params.k_n > 0.0))
+        if (!hertz && !(params.k_n > 0.0))
             throw InputError(fmt::format("contact ({}, {}): k_n = {} N/m must be positive", names.first,
                                          names.second, params.k_n));
-        if (params.friction < 0.0 || params.k_t_ratio < 0.0 || params.eta_t_ratio < 0.0)
-            throw InputError(fmt::format("contact ({}, {}): friction, k_t_ratio and eta_t_ratio must be >= 0",
+        if (hertz && (!(params.youngs_modulus > 0.0) || !(params.poisson_ratio > 0.0) || !(params.poisson_ratio < 0.5)))
+            throw InputError(fmt::format("contact ({}, {}): the Hertz model needs youngs_modulus > 0 and 0 < "
+                                         "poisson_ratio < 0.5 (given {} Pa, {})",
+                                         names.first, names.second, params.youngs_modulus, params.poisson_ratio));
+        if (params.friction < 0.0 || params.k_t_ratio < 0.0 || params.eta_t_ratio < 0.0 || params.rolling_friction < 0.0)
+            throw InputError(fmt::format("contact ({}, {}): friction, k_t_ratio, eta_t_ratio and rolling_friction "
+                                         "must be >= 0",
                                          names.first, names.second));
     }
     pp_.resize(static_cast<std::size_t>(ns_) * ns_);
@@ -103,9 +140,10 @@ ContactTable::ContactTable(const std::vector<Species>& species, const std::vecto
         for (int b = 0; b < ns_; ++b) {
             const std::string& mb = materials.at(species[b].material);
             const double m_eff = species[a].mass() * species[b].mass() / (species[a].mass() + species[b].mass());
-            pp_[a * ns_ + b] = make_coefficients(find(ma, mb), m_eff, end);
+            const double r_eff = species[a].radius() * species[b].radius() / (species[a].radius() + species[b].radius());
+            pp_[a * ns_ + b] = make_coefficients(find(ma, mb), m_eff, r_eff, choice_, families_);
         }
-        pw_[a] = make_coefficients(find(ma, "wall"), species[a].mass(), end);
+        pw_[a] = make_coefficients(find(ma, "wall"), species[a].mass(), species[a].radius(), choice_, families_);
     }
 }
 
@@ -114,6 +152,13 @@ double ContactTable::min_collision_time() const {
     for (const auto& c : pp_) t = std::min(t, c.t_c);
     for (const auto& c : pw_) t = std::min(t, c.t_c);
     return t;
+}
+
+std::string ContactTable::describe_collision_time() const {
+    if (families_.normal == NormalKind::Hertz)
+        return fmt::format("t_c = {:.4g} s (Hertz, at the characteristic impact speed {:g} m/s)", min_collision_time(),
+                           choice_.impact_speed);
+    return fmt::format("t_c = {:.4g} s", min_collision_time());
 }
 
 }  // namespace mlf::dpm

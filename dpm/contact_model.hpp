@@ -1,5 +1,8 @@
 #pragma once
-// Linear spring–dashpot soft-sphere contact (Cundall & Strack 1979; REFERENCE.md §4).
+// The contact table: per species pair (and species–wall) the coefficients of the contact model
+// composed from families by name (dpm/contact/model.hpp), filled from the materials' parameters.
+// For the default model (normal "linear", tangential "coulomb", rolling "none"), the linear
+// spring–dashpot soft-sphere contact (Cundall & Strack 1979):
 //
 //   normal      F_n = −(k_n δ + η_n v_n) n,   δ the overlap, v_n the approach speed
 //   tangential  F_t = −k_t ξ − η_t v_t,       ξ the tangential spring, accumulated over the
@@ -19,10 +22,15 @@
 //       and e = exp(−β t_c); η_n is found from e by inverting that relation (bisection), so the
 //       returned e again equals the input. Needs e ≥ exp(−π/2) ≈ 0.208.
 //
-// Walls are a material too: the particle–wall pair uses m_eff = m of the particle.
+// Walls are a material too: the particle–wall pair uses m_eff = m of the particle (and R* = r).
+// Normal "hertz" (dpm/contact/normal_hertz.hpp) reads youngs_modulus and poisson_ratio of the pair
+// and the characteristic impact speed of its collision time; rolling "constant" reads
+// rolling_friction (dpm/contact/rolling_constant.hpp).
 #include <string>
 #include <vector>
 
+#include "dpm/contact/coefficients.hpp"
+#include "dpm/contact/model.hpp"
 #include "dpm/particles.hpp"
 
 namespace mlf::dpm {
@@ -38,13 +46,17 @@ struct MaterialPairParams {
     double k_t_ratio = 2.0 / 7.0;   // k_t / k_n
     double eta_t_ratio = 0.5;       // η_t / η_n
     double friction = 0.0;          // Coulomb μ
+    double youngs_modulus = 6.3e10;  // Pa (normal "hertz"; soda-lime glass)
+    double poisson_ratio = 0.25;     // (normal "hertz")
+    double rolling_friction = 0.0;   // μ_r (rolling "constant")
 };
 
-// Derived coefficients for one species pair (or species–wall), as the kernel uses them.
-struct ContactCoefficients {
-    double k_n = 0, eta_n = 0, k_t = 0, eta_t = 0, mu = 0;
-    double m_eff = 0;
-    double t_c = 0;  // collision duration of the contact-end definition in use
+// The model of a table: family names, contact end, and the impact speed at which the Hertz
+// collision time (which falls as v^{-1/5}) sets the time step.
+struct ContactModelChoice {
+    ContactModelNames names;
+    ContactEnd end = ContactEnd::Overlap;
+    double impact_speed = 1.0;  // m/s
 };
 
 // Damping η_n for restitution e (0 < e ≤ 1) and the collision duration, for either definition.
@@ -61,17 +73,25 @@ public:
     ContactTable(const std::vector<Species>& species, const std::vector<std::string>& materials,
                  const std::vector<std::pair<std::pair<std::string, std::string>, MaterialPairParams>>& pairs,
                  ContactEnd end);
+    ContactTable(const std::vector<Species>& species, const std::vector<std::string>& materials,
+                 const std::vector<std::pair<std::pair<std::string, std::string>, MaterialPairParams>>& pairs,
+                 const ContactModelChoice& model);
 
     const ContactCoefficients& pair(int species_a, int species_b) const { return pp_[species_a * ns_ + species_b]; }
     const ContactCoefficients& wall(int species) const { return pw_[species]; }
     int species_count() const { return ns_; }
-    ContactEnd contact_end() const { return end_; }
+    ContactEnd contact_end() const { return choice_.end; }
+    const ContactModelChoice& model() const { return choice_; }
+    const ContactFamilies& families() const { return families_; }
     // Shortest collision time over every pair in use (sets the time step).
     double min_collision_time() const;
+    // "t_c = ... s" with, for Hertz, the impact speed it refers to (for messages).
+    std::string describe_collision_time() const;
 
 private:
     int ns_ = 0;
-    ContactEnd end_ = ContactEnd::Overlap;
+    ContactModelChoice choice_;
+    ContactFamilies families_;
     std::vector<ContactCoefficients> pp_;
     std::vector<ContactCoefficients> pw_;
 };

@@ -2,40 +2,81 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
+#include "dpm/domain/lees_edwards.hpp"
+#include "dpm/domain/periodic.hpp"
+#include "dpm/domain/walls.hpp"
 
 namespace mlf::dpm {
 
+namespace {
+Domain domain_of(const DemSettings& s) {
+    Domain d;
+    d.lo = s.box_lo, d.hi = s.box_hi, d.boundary = s.boundary, d.shear_rate = s.shear_rate;
+    check_domain(d);
+    return d;
+}
+}  // namespace
+
 DemSystem::DemSystem(std::vector<Species> species, ContactTable contacts, DemSettings settings)
-    : species_(std::move(species)), contacts_(std::move(contacts)), settings_(settings) {
-    for (int a = 0; a < 3; ++a)
-        if (!(settings_.box_hi[a] > settings_.box_lo[a])) throw InputError("dpm: the box must have positive extent");
+    : species_(std::move(species)),
+      contacts_(std::move(contacts)),
+      model_(make_contact_model(contacts_.families())),
+      settings_(settings),
+      domain_(domain_of(settings_)),
+      walls_(active_walls(domain_)) {
     const double t_c = contacts_.min_collision_time();
     const double limit = t_c / settings_.min_steps_per_collision;
     dt_ = settings_.dt > 0.0 ? settings_.dt : settings_.dt_fraction * t_c;
     if (!(dt_ > 0.0) || dt_ > limit * (1.0 + 1e-12))
         throw InputError(fmt::format(
-            "dpm: time step {:.4g} s is too large for the collision time t_c = {:.4g} s: it must be at most "
+            "dpm: time step {:.4g} s does not resolve the stiffest contact, {}: it must be at most "
             "t_c/{:g} = {:.4g} s (dt_fraction <= {:g}); lower dt or the stiffness' time scale",
-            dt_, t_c, settings_.min_steps_per_collision, limit, 1.0 / settings_.min_steps_per_collision));
+            dt_, contacts_.describe_collision_time(), settings_.min_steps_per_collision, limit,
+            1.0 / settings_.min_steps_per_collision));
     if (!(settings_.max_overlap_fraction > 0.0)) throw InputError("dpm: max_overlap_fraction must be positive");
     threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
     spdlog::debug("dpm: t_c,min = {:.4g} s, dt = {:.4g} s (t_c/{:.1f}), {} threads", t_c, dt_, t_c / dt_, threads_);
 }
 
-void DemSystem::initialise() {
+void DemSystem::set_contacts(ContactTable contacts) {
+    if (contacts.species_count() != contacts_.species_count())
+        throw InputError("dpm: a replacement contact table must cover the same species");
+    contacts_ = std::move(contacts);
+    model_ = make_contact_model(contacts_.families());
+}
+
+void DemSystem::set_time(double t) {
+    time_ = t;
+    offset_ = lees_edwards_offset(domain_, time_, periods_);
+}
+
+void DemSystem::configure_list() {
     double d_max = 0.0;
     for (const auto& s : species_) d_max = std::max(d_max, s.diameter);
-    list_.configure(settings_.skin_fraction * d_max, d_max, settings_.box_lo.data(), settings_.box_hi.data(),
-                    p_.size());
-    wall_history_.resize(18 * p_.size(), 0.0);
-    list_.rebuild(p_, wall_history_);
+    list_.configure(settings_.skin_fraction * d_max, d_max, domain_, p_.size());
+}
+
+void DemSystem::rebuild_list() {
+    if (domain_.any_periodic()) {
+        periods_ = lees_edwards_periods(domain_, time_);
+        offset_ = lees_edwards_offset(domain_, time_, periods_);
+        wrap_into_box(domain_, offset_, p_, counters_.wrap_impulse_x);
+    }
+    list_.rebuild(p_, wall_history_, offset_);
     ++counters_.rebuilds;
+}
+
+void DemSystem::initialise() {
+    configure_list();
+    wall_history_.resize(18 * p_.size(), 0.0);
+    rebuild_list();
     predict_velocities(0.0);
     compute_forces();
 }
@@ -84,10 +125,8 @@ void DemSystem::step() {
         p.z[i] += dt * p.vz[i];
     }
     time_ += dt_;
-    if (list_.needs_rebuild(p_, threads_)) {
-        list_.rebuild(p_, wall_history_);
-        ++counters_.rebuilds;
-    }
+    if (domain_.sheared()) offset_ = lees_edwards_offset(domain_, time_, periods_);
+    if (list_.needs_rebuild(p_, threads_, offset_)) rebuild_list();
     predict_velocities(0.5 * dt_);
     compute_forces();
     kick(0.5 * dt_);
@@ -99,18 +138,35 @@ void DemSystem::run(long steps) {
 }
 
 void DemSystem::compute_forces() {
+    const bool measure = measure_;
+    std::visit(
+        [&](auto model) {
+            using Model = decltype(model);
+            if (measure)
+                forces<Model, ContactObserver>();
+            else
+                forces<Model, NoContactObserver>();
+        },
+        model_);
+}
+
+template <class Model, class Obs>
+void DemSystem::forces() {
     const std::size_t n = p_.size();
     Particles& p = p_;
     double max_overlap = 0.0;
-    const bool clip = contacts_.contact_end() == ContactEnd::Force;
+    Obs obs;
+    const bool images = domain_.any_periodic();
+    auto pairs = [&](double* b0, double* b1, double* b2, double* b3, double* b4, double* b5, double& mo,
+                     std::size_t begin, std::size_t end, Obs& o) {
+        if (images)
+            pair_forces<Model, true>(b0, b1, b2, b3, b4, b5, mo, begin, end, o);
+        else
+            pair_forces<Model, false>(b0, b1, b2, b3, b4, b5, mo, begin, end, o);
+    };
     if (threads_ <= 1) {
         p.clear_forces();
-        if (clip)
-            pair_forces<true>(p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
-                              max_overlap, 0, n);
-        else
-            pair_forces<false>(p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
-                               max_overlap, 0, n);
+        pairs(p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(), max_overlap, 0, n, obs);
     } else {
         buffers_.resize(static_cast<std::size_t>(threads_) * 6 * n);
 #pragma omp parallel num_threads(threads_) reduction(max : max_overlap)
@@ -120,10 +176,12 @@ void DemSystem::compute_forces() {
             std::fill(b, b + 6 * n, 0.0);
             const std::size_t chunk = (n + nt - 1) / nt;
             const std::size_t begin = std::min(n, chunk * t), end = std::min(n, begin + chunk);
-            if (clip)
-                pair_forces<true>(b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n, max_overlap, begin, end);
-            else
-                pair_forces<false>(b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n, max_overlap, begin, end);
+            Obs local;
+            pairs(b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n, max_overlap, begin, end, local);
+            if constexpr (Obs::active) {
+#pragma omp critical(dem_observer)
+                obs.merge(local);
+            }
 #pragma omp barrier
 #pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
@@ -137,10 +195,7 @@ void DemSystem::compute_forces() {
             }
         }
     }
-    if (clip)
-        wall_forces<true>(max_overlap);
-    else
-        wall_forces<false>(max_overlap);
+    if (!walls_.empty()) wall_forces<Model>(max_overlap, obs);
     const double gx = settings_.gravity[0], gy = settings_.gravity[1], gz = settings_.gravity[2];
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::size_t i = 0; i < n; ++i) {
@@ -148,6 +203,13 @@ void DemSystem::compute_forces() {
         p.fx[i] += p.ex[i] + m * gx;
         p.fy[i] += p.ey[i] + m * gy;
         p.fz[i] += p.ez[i] + m * gz;
+    }
+    if constexpr (Obs::active) {
+        std::copy(obs.w, obs.w + 9, measurements_.virial.begin());
+        measurements_.dissipated_normal += obs.normal;
+        measurements_.dissipated_tangential += obs.tangential;
+        measurements_.dissipated_rolling += obs.rolling;
+        measurements_.collisions += obs.begun;
     }
     counters_.max_overlap_fraction = std::max(counters_.max_overlap_fraction, max_overlap);
     if (max_overlap > settings_.max_overlap_fraction)
@@ -157,62 +219,49 @@ void DemSystem::compute_forces() {
             100.0 * max_overlap, time_, 100.0 * settings_.max_overlap_fraction));
 }
 
-// One contact's force, shared by pairs and walls. n points from particle a to its partner; the
-// relative contact-point velocities are those of a with respect to the partner: `vh` at the half
-// step (it advances the spring, ξ(t+Δt) = ξ(t) + Δt v_t(t+Δt/2)) and `vp` predicted at t+Δt
-// (it drives the dashpots, which keeps the scheme second order with velocity-dependent forces).
-// Returns the force on a in (Fx, Fy, Fz); updates the spring ξ (h) in place.
-template <bool Clip>
-static inline void contact_force(const ContactCoefficients& c, double delta, double nx, double ny, double nz,
-                                 const double* vh, const double* vp, double dt, double* h, double& Fx, double& Fy,
-                                 double& Fz) {
+// One contact of the model: n points from particle a to its partner; the relative contact-point
+// velocities are those of a with respect to the partner, `vh` at the half step (it advances the
+// spring) and `vp` predicted at t+Δt (it drives the dashpots). Returns the force on a in F and the
+// rolling torque on a in M (on the partner: −F, −M).
+template <class Model, class Obs>
+static inline void contact(const ContactCoefficients& c, double delta, double nx, double ny, double nz,
+                           const double* vh, const double* vp, const double* wa, const double* wb, double inv_ia,
+                           double inv_ib, double dt, double* h, double* F, double* M, Obs& obs) {
+    using N = typename Model::Normal;
+    using T = typename Model::Tangential;
+    using R = typename Model::Rolling;
+    using C = typename Model::Cohesion;
     const double vn = vp[0] * nx + vp[1] * ny + vp[2] * nz;  // > 0 approaching
-    double fn = c.k_n * delta + c.eta_n * vn;                // repulsive magnitude
-    if constexpr (Clip) fn = fn > 0.0 ? fn : 0.0;
-    const double vtx = vp[0] - vn * nx, vty = vp[1] - vn * ny, vtz = vp[2] - vn * nz;
-    const double vhn = vh[0] * nx + vh[1] * ny + vh[2] * nz;
-    const double shx = vh[0] - vhn * nx, shy = vh[1] - vhn * ny, shz = vh[2] - vhn * nz;
-    // Rotate the spring into the current tangent plane, keeping its length.
-    double hx = h[0], hy = h[1], hz = h[2];
-    const double h2 = hx * hx + hy * hy + hz * hz;
-    if (h2 > 0.0) {
-        const double hn = hx * nx + hy * ny + hz * nz;
-        hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
-        const double p2 = hx * hx + hy * hy + hz * hz;
-        if (p2 > 0.0) {
-            const double s = std::sqrt(h2 / p2);
-            hx *= s, hy *= s, hz *= s;
-        }
+    NormalForce nf = N::force(c, delta, vn);
+    if constexpr (!std::is_same_v<C, CohesionNone>) nf.fn -= C::force(c, delta);
+    double ft[3];
+    double diss_t = 0.0, diss_r = 0.0;
+    T::template force<Obs::active>(c, nf, nx, ny, nz, vh, vp, vn, dt, h, ft, diss_t);
+    F[0] = -nf.fn * nx + ft[0];
+    F[1] = -nf.fn * ny + ft[1];
+    F[2] = -nf.fn * nz + ft[2];
+    if constexpr (!std::is_same_v<R, RollingNone>) R::template torque<Obs::active>(c, nf.fn, wa, wb, inv_ia, inv_ib, dt, M, diss_r);
+    if constexpr (Obs::active) {
+        obs.normal += (nf.fn - nf.elastic) * vn * dt;
+        obs.tangential += diss_t;
+        obs.rolling += diss_r;
     }
-    hx += shx * dt, hy += shy * dt, hz += shz * dt;
-    double ftx = -c.k_t * hx - c.eta_t * vtx, fty = -c.k_t * hy - c.eta_t * vty, ftz = -c.k_t * hz - c.eta_t * vtz;
-    const double limit = c.mu * std::fabs(fn);
-    const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-    if (ft2 > limit * limit) {
-        if (limit > 0.0 && c.k_t > 0.0) {
-            const double s = limit / std::sqrt(ft2);
-            ftx *= s, fty *= s, ftz *= s;
-            hx = -(ftx + c.eta_t * vtx) / c.k_t;
-            hy = -(fty + c.eta_t * vty) / c.k_t;
-            hz = -(ftz + c.eta_t * vtz) / c.k_t;
-        } else {
-            ftx = fty = ftz = 0.0;
-            hx = hy = hz = 0.0;
-        }
-    }
-    h[0] = hx, h[1] = hy, h[2] = hz;
-    Fx = -fn * nx + ftx;
-    Fy = -fn * ny + fty;
-    Fz = -fn * nz + ftz;
 }
 
-template <bool Clip>
+template <class Model, bool Images, class Obs>
 void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, double* ty, double* tz,
-                            double& max_overlap, std::size_t begin, std::size_t end) {
+                            double& max_overlap, std::size_t begin, std::size_t end, Obs& obs) {
+    using N = typename Model::Normal;
+    using T = typename Model::Tangential;
+    constexpr bool history = !std::is_same_v<T, TangentialNone>;
+    constexpr bool rolling = !std::is_same_v<typename Model::Rolling, RollingNone>;
     const Particles& p = p_;
     const auto& off = list_.offsets();
     const auto& nb = list_.neighbors();
     double* hist = list_.history().data();
+    const ImageShift* shifts = Images ? list_.shifts().data() : nullptr;
+    const double L0 = domain_.length(0), L1 = domain_.length(1), L2 = domain_.length(2);
+    const double image_dx = offset_, jump = domain_.sheared() ? domain_.shear_rate * L2 : 0.0;
     const double dt = dt_;
     const int ns = contacts_.species_count();
     const ContactCoefficients* table = &contacts_.pair(0, 0);
@@ -229,12 +278,24 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
         double fxa = 0, fya = 0, fza = 0, txa = 0, tya = 0, tza = 0;
         for (std::uint32_t e = off[a]; e < off[a + 1]; ++e) {
             const std::uint32_t b = nb[e];
-            const double rx = p.x[b] - xa, ry = p.y[b] - ya, rz = p.z[b] - za;
+            double rx = p.x[b] - xa, ry = p.y[b] - ya, rz = p.z[b] - za;
+            double dvx = 0.0;  // x velocity of b's image relative to b
+            if constexpr (Images) {
+                const ImageShift s = shifts[e];
+                rx += s.x * L0 + s.z * image_dx;
+                ry += s.y * L1;
+                rz += s.z * L2;
+                dvx = s.z * jump;
+            }
             const double sum = ra + p.radius[b];
             const double r2 = rx * rx + ry * ry + rz * rz;
             double* h = hist + 3 * e;
             if (r2 >= sum * sum) {
-                h[0] = h[1] = h[2] = 0.0;
+                if constexpr (history) {
+                    if constexpr (Obs::active)
+                        obs.tangential += T::energy(N::tangential_stiffness(row[p.species[b]], 0.0), h);
+                    h[0] = h[1] = h[2] = 0.0;
+                }
                 continue;
             }
             const double dist = std::sqrt(r2), inv = 1.0 / dist;
@@ -244,19 +305,34 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
             const double rb = p.radius[b];
             // (r_a ω_a + r_b ω_b) × n
             const double ox = ra * wxa + rb * p.wx[b], oy = ra * wya + rb * p.wy[b], oz = ra * wza + rb * p.wz[b];
-            const double vh[3] = {vxa - p.vx[b] + (oy * nz - oz * ny), vya - p.vy[b] + (oz * nx - ox * nz),
+            const double vh[3] = {vxa - (p.vx[b] + dvx) + (oy * nz - oz * ny), vya - p.vy[b] + (oz * nx - ox * nz),
                                   vza - p.vz[b] + (ox * ny - oy * nx)};
             const double qx = ra * pwxa + rb * pv[3][b], qy = ra * pwya + rb * pv[4][b], qz = ra * pwza + rb * pv[5][b];
-            const double vp[3] = {pvxa - pv[0][b] + (qy * nz - qz * ny), pvya - pv[1][b] + (qz * nx - qx * nz),
+            const double vp[3] = {pvxa - (pv[0][b] + dvx) + (qy * nz - qz * ny), pvya - pv[1][b] + (qz * nx - qx * nz),
                                   pvza - pv[2][b] + (qx * ny - qy * nx)};
-            double Fx, Fy, Fz;
-            contact_force<Clip>(row[p.species[b]], delta, nx, ny, nz, vh, vp, dt, h, Fx, Fy, Fz);
+            const double wa[3] = {wxa, wya, wza}, wb[3] = {p.wx[b], p.wy[b], p.wz[b]};
+            double F[3], M[3];
+            contact<Model>(row[p.species[b]], delta, nx, ny, nz, vh, vp, wa, wb, p.inv_inertia[a], p.inv_inertia[b], dt,
+                           h, F, M, obs);
             // Tangential part of F for the torques: n × F equals n × F_t.
-            const double cx = ny * Fz - nz * Fy, cy = nz * Fx - nx * Fz, cz = nx * Fy - ny * Fx;
-            fxa += Fx, fya += Fy, fza += Fz;
+            const double cx = ny * F[2] - nz * F[1], cy = nz * F[0] - nx * F[2], cz = nx * F[1] - ny * F[0];
+            fxa += F[0], fya += F[1], fza += F[2];
             txa += ra * cx, tya += ra * cy, tza += ra * cz;
-            fx[b] -= Fx, fy[b] -= Fy, fz[b] -= Fz;
+            fx[b] -= F[0], fy[b] -= F[1], fz[b] -= F[2];
             tx[b] += rb * cx, ty[b] += rb * cy, tz[b] += rb * cz;
+            if constexpr (rolling) {
+                txa += M[0], tya += M[1], tza += M[2];
+                tx[b] -= M[0], ty[b] -= M[1], tz[b] -= M[2];
+            }
+            if constexpr (Obs::active) {
+                // f_b←a = −F; a contact begun this step did not overlap at the previous positions.
+                const double r[3] = {rx, ry, rz};
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) obs.w[3 * i + j] -= r[i] * F[j];
+                const double px = rx - dt * (p.vx[b] + dvx - vxa), py = ry - dt * (p.vy[b] - vya),
+                             pz = rz - dt * (p.vz[b] - vza);
+                if (px * px + py * py + pz * pz >= sum * sum) ++obs.begun;
+            }
         }
         fx[a] += fxa, fy[a] += fya, fz[a] += fza;
         tx[a] += txa, ty[a] += tya, tz[a] += tza;
@@ -264,74 +340,114 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
     max_overlap = mo;
 }
 
-template <bool Clip>
-void DemSystem::wall_forces(double& max_overlap) {
+template <class Model, class Obs>
+void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
+    using N = typename Model::Normal;
+    using T = typename Model::Tangential;
+    constexpr bool history = !std::is_same_v<T, TangentialNone>;
+    constexpr bool rolling = !std::is_same_v<typename Model::Rolling, RollingNone>;
     Particles& p = p_;
     const std::size_t n = p.size();
     const double dt = dt_;
-    const auto lo = settings_.box_lo, hi = settings_.box_hi;
+    const auto lo = domain_.lo, hi = domain_.hi;
+    const int* walls = walls_.data();
+    const int nw = static_cast<int>(walls_.size());
     double mo = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : mo) if (threads_ > 1)
-    for (std::size_t i = 0; i < n; ++i) {
+    auto particle = [&](std::size_t i, double& m, Obs& o) {
         const double pos[3] = {p.x[i], p.y[i], p.z[i]};
         const double r = p.radius[i];
         const ContactCoefficients& c = contacts_.wall(p.species[i]);
-        for (int w = 0; w < 6; ++w) {
+        for (int k = 0; k < nw; ++k) {
+            const int w = walls[k];
             const int axis = w / 2;
             const double gap = (w % 2 == 0) ? pos[axis] - lo[axis] : hi[axis] - pos[axis];
             double* h = &wall_history_[18 * i + 3 * w];
             if (gap >= r) {
-                h[0] = h[1] = h[2] = 0.0;
+                if constexpr (history) {
+                    if constexpr (Obs::active) o.tangential += T::energy(N::tangential_stiffness(c, 0.0), h);
+                    h[0] = h[1] = h[2] = 0.0;
+                }
                 continue;
             }
             double nv[3] = {0, 0, 0};
             nv[axis] = (w % 2 == 0) ? -1.0 : 1.0;  // from the particle towards the wall
             const double delta = r - gap;
-            mo = std::max(mo, 0.5 * delta / r);  // wall overlap over the diameter
+            m = std::max(m, 0.5 * delta / r);  // wall overlap over the diameter
             const double ox = r * p.wx[i], oy = r * p.wy[i], oz = r * p.wz[i];
             const double vh[3] = {p.vx[i] + (oy * nv[2] - oz * nv[1]), p.vy[i] + (oz * nv[0] - ox * nv[2]),
                                   p.vz[i] + (ox * nv[1] - oy * nv[0])};
             const double qx = r * pred_[3][i], qy = r * pred_[4][i], qz = r * pred_[5][i];
             const double vp[3] = {pred_[0][i] + (qy * nv[2] - qz * nv[1]), pred_[1][i] + (qz * nv[0] - qx * nv[2]),
                                   pred_[2][i] + (qx * nv[1] - qy * nv[0])};
-            double Fx, Fy, Fz;
-            contact_force<Clip>(c, delta, nv[0], nv[1], nv[2], vh, vp, dt, h, Fx, Fy, Fz);
-            p.fx[i] += Fx, p.fy[i] += Fy, p.fz[i] += Fz;
-            p.tx[i] += r * (nv[1] * Fz - nv[2] * Fy);
-            p.ty[i] += r * (nv[2] * Fx - nv[0] * Fz);
-            p.tz[i] += r * (nv[0] * Fy - nv[1] * Fx);
+            const double wa[3] = {p.wx[i], p.wy[i], p.wz[i]}, wb[3] = {0.0, 0.0, 0.0};
+            double F[3], M[3];
+            contact<Model>(c, delta, nv[0], nv[1], nv[2], vh, vp, wa, wb, p.inv_inertia[i], 0.0, dt, h, F, M, o);
+            p.fx[i] += F[0], p.fy[i] += F[1], p.fz[i] += F[2];
+            p.tx[i] += r * (nv[1] * F[2] - nv[2] * F[1]);
+            p.ty[i] += r * (nv[2] * F[0] - nv[0] * F[2]);
+            p.tz[i] += r * (nv[0] * F[1] - nv[1] * F[0]);
+            if constexpr (rolling) p.tx[i] += M[0], p.ty[i] += M[1], p.tz[i] += M[2];
+        }
+    };
+    if constexpr (!Obs::active) {
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : mo) if (threads_ > 1)
+        for (std::size_t i = 0; i < n; ++i) particle(i, mo, obs);
+    } else {
+#pragma omp parallel num_threads(threads_) reduction(max : mo) if (threads_ > 1)
+        {
+            Obs local;
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) particle(i, mo, local);
+#pragma omp critical(dem_observer)
+            obs.merge(local);
         }
     }
     max_overlap = std::max(max_overlap, mo);
 }
 
-double DemSystem::elastic_energy() const {
+template <class Model>
+double DemSystem::elastic_energy_of() const {
+    using N = typename Model::Normal;
+    using T = typename Model::Tangential;
     const Particles& p = p_;
     const auto& off = list_.offsets();
     const auto& nb = list_.neighbors();
-    const auto& hist = const_cast<NeighborList&>(list_).history();
+    const auto& hist = list_.history();
+    const auto& shifts = list_.shifts();
+    const double L0 = domain_.length(0), L1 = domain_.length(1), L2 = domain_.length(2);
     double e = 0.0;
     for (std::size_t a = 0; a + 1 < off.size(); ++a)
         for (std::uint32_t k = off[a]; k < off[a + 1]; ++k) {
             const std::uint32_t b = nb[k];
-            const double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+            double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+            if (!shifts.empty()) {
+                const ImageShift s = shifts[k];
+                rx += s.x * L0 + s.z * offset_, ry += s.y * L1, rz += s.z * L2;
+            }
             const double sum = p.radius[a] + p.radius[b];
             const double dist = std::sqrt(rx * rx + ry * ry + rz * rz);
             if (dist >= sum) continue;
             const auto& c = contacts_.pair(p.species[a], p.species[b]);
-            const double* h = &hist[3 * k];
-            e += 0.5 * c.k_n * (sum - dist) * (sum - dist) + 0.5 * c.k_t * (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+            const double delta = sum - dist;
+            e += N::energy(c, delta) + T::energy(N::tangential_stiffness(c, delta), &hist[3 * k]);
         }
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double pos[3] = {p.x[i], p.y[i], p.z[i]};
         const auto& c = contacts_.wall(p.species[i]);
-        for (int w = 0; w < 6; ++w) {
+        for (int w : walls_) {
             const int axis = w / 2;
-            const double gap = (w % 2 == 0) ? pos[axis] - settings_.box_lo[axis] : settings_.box_hi[axis] - pos[axis];
-            if (gap < p.radius[i]) e += 0.5 * c.k_n * (p.radius[i] - gap) * (p.radius[i] - gap);
+            const double gap = (w % 2 == 0) ? pos[axis] - domain_.lo[axis] : domain_.hi[axis] - pos[axis];
+            if (gap < p.radius[i]) {
+                const double delta = p.radius[i] - gap;
+                e += N::energy(c, delta) + T::energy(N::tangential_stiffness(c, delta), &wall_history_[18 * i + 3 * w]);
+            }
         }
     }
     return e;
+}
+
+double DemSystem::elastic_energy() const {
+    return std::visit([&](auto model) { return elastic_energy_of<decltype(model)>(); }, model_);
 }
 
 }  // namespace mlf::dpm

@@ -26,10 +26,12 @@ namespace {
 std::unique_ptr<CfdDem> make_scene_cfd(const DpmScene& s) {
     std::vector<Species> species;
     for (const auto& sp : s.species) species.push_back(Species{sp.name, sp.diameter, sp.density, 0});
-    const MaterialPairParams pp{s.k_n, s.e_n, s.k_t_ratio, s.eta_t_ratio, s.friction};
-    const MaterialPairParams pw{s.k_n, s.e_w, s.k_t_ratio, s.eta_t_ratio, s.friction_w};
+    const MaterialPairParams pp{s.k_n,           s.e_n,          s.k_t_ratio,       s.eta_t_ratio,
+                                s.friction,      s.youngs_modulus, s.poisson_ratio, s.rolling_friction};
+    MaterialPairParams pw = pp;
+    pw.e_n = s.e_w, pw.friction = s.friction_w;
     ContactTable table(species, {"particle"}, {{{"particle", "particle"}, pp}, {{"particle", "wall"}, pw}},
-                       s.contact_end);
+                       ContactModelChoice{s.contact_model, s.contact_end, s.impact_speed});
     DemSettings dem;
     dem.box_lo = {0, 0, 0};
     dem.box_hi = s.box;

@@ -9,6 +9,7 @@
 #include "closures/drag_law.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "dpm/contact/families.hpp"
 
 namespace mlf::dpm {
 
@@ -80,7 +81,7 @@ void add_dpm_schema(CaseSchema& schema) {
     sp.key("bed_height", ValueType::Real, "settled bed height of this species at `packing` (if count = 0)")
         .units("m").default_value(0.0).min(0.0);
 
-    TableSpec& c = t.table("contact", "linear spring-dashpot contacts (REFERENCE.md §4)");
+    TableSpec& c = t.table("contact", "soft-sphere contacts: the model composed from families (dpm/contact/) and its coefficients");
     c.key("k_n", ValueType::Real, "normal spring stiffness").units("N/m").default_value(1e4).min(1e-3).max(1e9);
     c.key("e_n", ValueType::Real, "particle-particle normal restitution").default_value(0.97).min(0.21).max(1.0);
     c.key("friction", ValueType::Real, "particle-particle Coulomb friction").default_value(0.1).min(0.0).max(2.0);
@@ -92,6 +93,7 @@ void add_dpm_schema(CaseSchema& schema) {
     c.key("contact_end", ValueType::String, "contact end definition").default_value(std::string("overlap")).choices({"overlap", "force"});
     c.key("max_overlap", ValueType::Real, "overlap / diameter that stops the run").default_value(0.05).min(0.0, false).max(0.5);
     c.key("skin", ValueType::Real, "Verlet skin / largest diameter").default_value(0.2).min(0.01).max(2.0);
+    add_contact_family_keys(c);
 
     TableSpec& g = t.table("gas", "volume-averaged gas phase");
     g.key("rho", ValueType::Real, "gas density").units("kg/m^3").default_value(1.2).min(0.0, false).max(1e4);
@@ -171,6 +173,9 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
     s.k_t_ratio = c.real("k_t_ratio"), s.eta_t_ratio = c.real("eta_t_ratio");
     s.dt_fraction = c.real("dt_fraction"), s.max_overlap = c.real("max_overlap"), s.skin_fraction = c.real("skin");
     s.contact_end = contact_end_from_string(c.string("contact_end"));
+    s.contact_model = contact_model_names(c);
+    s.rolling_friction = c.real("rolling_friction"), s.youngs_modulus = c.real("youngs_modulus");
+    s.poisson_ratio = c.real("poisson_ratio"), s.impact_speed = c.real("impact_speed");
 
     const CaseTable& g = t.table("gas");
     s.gas.density = g.real("rho");

@@ -55,6 +55,8 @@ struct DpmScene {
     double k_t_ratio = 2.0 / 7.0, eta_t_ratio = 0.5;
     double dt_fraction = 0.05, max_overlap = 0.05, skin_fraction = 0.2;
     ContactEnd contact_end = ContactEnd::Overlap;
+    ContactModelNames contact_model;  // families (dpm/contact/model.hpp)
+    double rolling_friction = 0.0, youngs_modulus = 6.3e10, poisson_ratio = 0.25, impact_speed = 1.0;
 
     std::string drag = "ergun_wen_yu_min";
     GasSettings gas;

@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "dpm/contact/families.hpp"
 
 namespace mlf::dpm {
 
@@ -33,6 +34,10 @@ void add_ktgf_schema(CaseSchema& schema) {
     t.key("e_n", ValueType::Real, "input normal restitution of the spring-dashpot").default_value(0.9).min(0.21).max(1.0, false);
     t.key("contact_end", ValueType::String, "contact end definition").default_value(std::string("overlap")).choices({"overlap", "force"});
     t.key("dt_fraction", ValueType::Real, "time step / collision time").default_value(0.04).min(0.0, false).max(0.1);
+    t.key("friction", ValueType::Real, "Coulomb friction between the grains (0: smooth)").default_value(0.0).min(0.0).max(2.0);
+    t.key("k_t_ratio", ValueType::Real, "k_t / k_n (normal = \"linear\")").default_value(2.0 / 7.0).min(0.0).max(1.0);
+    t.key("eta_t_ratio", ValueType::Real, "eta_t / eta_n").default_value(0.5).min(0.0).max(1.0);
+    add_contact_family_keys(t);
     t.key("particles", ValueType::Integer, "particles per scene").default_value(std::int64_t{1000}).min(64).max(200000);
     t.key("seed", ValueType::Integer, "random seed of positions and velocities").default_value(std::int64_t{1}).min(0);
     t.key("cooling_fractions", ValueType::RealList, "solid fractions of the homogeneous cooling scenes")
@@ -52,6 +57,12 @@ void add_ktgf_schema(CaseSchema& schema) {
     t.key("shear_average_collisions", ValueType::Real, "collisions per particle averaged").default_value(80.0).min(1.0);
     t.key("blocks", ValueType::Integer, "blocks of the block averages").default_value(std::int64_t{10}).min(2).max(1000);
     t.key("out", ValueType::String, "closure file, relative to the stage folder").default_value(std::string("closures.toml"));
+    TableSpec& d = t.table("shear_domain", "boundaries of the simple shear scenes (gradient z, flow x)");
+    d.key("x", ValueType::String, "flow direction").default_value(std::string("periodic")).choices({"periodic", "walls"});
+    d.key("y", ValueType::String, "vorticity direction (walls: shear between flat side walls)")
+        .default_value(std::string("periodic"))
+        .choices({"periodic", "walls"});
+    d.key("z", ValueType::String, "gradient direction").default_value(std::string("lees_edwards")).choices({"lees_edwards"});
 }
 
 GranularCampaignSettings granular_campaign_settings(const CaseTable& c) {
@@ -62,6 +73,22 @@ GranularCampaignSettings granular_campaign_settings(const CaseTable& c) {
     s.material.e_n = c.real("e_n");
     s.material.contact_end = contact_end_from_string(c.string("contact_end"));
     s.material.dt_fraction = c.real("dt_fraction");
+    s.material.model = contact_model_names(c);
+    s.material.friction = c.real("friction");
+    s.material.k_t_ratio = c.real("k_t_ratio");
+    s.material.eta_t_ratio = c.real("eta_t_ratio");
+    s.material.rolling_friction = c.real("rolling_friction");
+    s.material.youngs_modulus = c.real("youngs_modulus");
+    s.material.poisson_ratio = c.real("poisson_ratio");
+    s.material.impact_speed = c.real("impact_speed");
+    const CaseTable& d = c.table("shear_domain");
+    for (int a = 0; a < 3; ++a) s.shear_boundary[a] = boundary_from_string(d.string(std::string(1, "xyz"[a])));
+    if (s.shear_boundary[2] == Boundary::LeesEdwards && s.shear_boundary[0] == Boundary::Walls)
+        throw InputError(fmt::format(
+            "[{}] x = \"walls\"{} with z = \"lees_edwards\"{}: the Lees-Edwards images slide along x, which "
+            "must be periodic; set x = \"periodic\" (walls are possible in y)",
+            d.path(), d.line("x") > 0 ? fmt::format(" (line {})", d.line("x")) : std::string(),
+            d.line("z") > 0 ? fmt::format(" (line {})", d.line("z")) : std::string()));
     s.particles = static_cast<int>(c.integer("particles"));
     s.seed = static_cast<std::uint64_t>(c.integer("seed"));
     s.cooling_fractions = c.reals("cooling_fractions");
@@ -84,14 +111,14 @@ GranularCampaignSettings granular_campaign_settings(const CaseTable& c) {
 namespace {
 void write_cooling(const GranularCampaignResult& r, double e_b, const GranularMaterial& m, Manifest& manifest) {
     CsvTable curves, rates;
-    curves.columns = {"phi", "t", "theta", "theta_haff_binary"};
+    curves.columns = {"phi", "t", "theta", "theta_haff_binary", "theta_rot"};
     rates.columns = {"phi", "t_mid", "theta_mid", "omega", "omega_enskog", "gamma", "gamma_lun"};
     const ktgf::DissipationLun lun;
     for (const CoolingResult& c : r.cooling) {
         const double phi = c.solid_fraction, g0 = ktgf::CarnahanStarling{}.g0(phi);
         const double inv_tau = haff_inverse_time(phi, m.diameter, c.theta0, e_b);
         for (std::size_t k = 0; k < c.t.size(); ++k)
-            curves.add_row({phi, c.t[k], c.theta[k], haff_theta(c.t[k], c.theta0, inv_tau)});
+            curves.add_row({phi, c.t[k], c.theta[k], haff_theta(c.t[k], c.theta0, inv_tau), c.theta_rot[k]});
         for (std::size_t k = 0; k < c.omega.size(); ++k)
             rates.add_row({phi, 0.5 * (c.t[k] + c.t[k + 1]), c.theta_mid[k], c.omega[k],
                            enskog_collision_frequency(phi, m.diameter, c.theta_mid[k]), c.gamma[k],
@@ -152,6 +179,7 @@ GranularCampaignResult run_granular_campaign(const GranularCampaignSettings& s, 
         c.average_collisions = s.shear_average;
         c.blocks = s.blocks;
         c.seed = s.seed;
+        c.boundary = s.shear_boundary;
         r.shear.push_back(run_shear(m, c));
         const ShearResult& x = r.shear.back();
         spdlog::info("ktgf shear phi = {}: rate {:.4g} 1/s, Theta = {:.4g} +- {:.2g} (Bagnold K3/K4 {:.4g}, "

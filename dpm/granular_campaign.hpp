@@ -10,6 +10,12 @@
 //   e_n = 0.9                  # input restitution of the spring–dashpot
 //   contact_end = "overlap"    # or "force" (dpm/contact_model.hpp)
 //   dt_fraction = 0.04         # Δt / t_c
+//   normal = "linear"          # contact families (dpm/contact/model.hpp); "hertz" reads
+//   tangential = "coulomb"     #   youngs_modulus, poisson_ratio, impact_speed
+//   rolling = "none"           #   "constant" reads rolling_friction
+//   cohesion = "none"
+//   friction = 0.0             # Coulomb μ (0: smooth spheres); k_t_ratio, eta_t_ratio as [dpm.contact]
+//   (in a [workflow] case every contact key not set here comes from [dpm.contact])
 //   particles = 1000           # per scene
 //   seed = 1
 //   cooling_fractions = [0.05, 0.1]   # homogeneous cooling scenes (e_eff fit)
@@ -22,8 +28,11 @@
 //   shear_average_collisions = 80
 //   blocks = 10                # block averages
 //   out = "closures.toml"      # closure file, relative to the stage folder
+//   [ktgf.shear_domain]        # boundaries of the shear scenes: x = "periodic" | "walls",
+//   x = "periodic"             #   y = "periodic" | "walls", z = "lees_edwards"
 //
-// Files written into the manifest's folder: cooling_curves.csv (phi, t, theta, theta_haff_binary),
+// Files written into the manifest's folder: cooling_curves.csv (phi, t, theta, theta_haff_binary,
+// theta_rot),
 // cooling_rates.csv (per sample interval: phi, t_mid, theta_mid, omega, omega_enskog, gamma,
 // gamma_lun), shear_stats.csv (one row per shear fraction: rate, Θ, p, μ, Γ, ω with standard
 // errors, N_eff, the three groups, the Bagnold and KT Θ, shear work / dissipation).
@@ -52,6 +61,7 @@ struct GranularCampaignSettings {
     double shear_theta = 0.01, shear_warmup = 40, shear_average = 80;
     int blocks = 10;
     std::string out = "closures.toml";
+    std::array<Boundary, 3> shear_boundary{Boundary::Periodic, Boundary::Periodic, Boundary::LeesEdwards};
 };
 
 void add_ktgf_schema(CaseSchema& schema);

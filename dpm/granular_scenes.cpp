@@ -13,7 +13,7 @@
 #include "closures/ktgf/g0_carnahan_starling.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
-#include "dpm/periodic_dem.hpp"
+#include "dpm/dem_system.hpp"
 
 namespace mlf::dpm {
 
@@ -42,8 +42,8 @@ void check_fraction(double phi) {
 
 // Fills a cubic box of edge L with N spheres on a simple cubic lattice (jittered within the free
 // space of each site) and Maxwellian peculiar velocities of exactly Θ about the mean flow.
-PeriodicDem make_scene(const GranularMaterial& m, int n, double phi, double shear_rate, double theta,
-                       std::uint64_t seed) {
+DemSystem make_scene(const GranularMaterial& m, int n, double phi, double shear_rate, double theta,
+                     std::uint64_t seed, std::array<Boundary, 3> boundary) {
     check_material(m);
     check_fraction(phi);
     if (n < 8) throw InputError(fmt::format("granular scene: {} particles are too few (at least 8)", n));
@@ -55,23 +55,34 @@ PeriodicDem make_scene(const GranularMaterial& m, int n, double phi, double shea
         throw InputError(fmt::format("granular scene: solid fraction {} is too dense for the lattice start with {} "
                                      "particles (site spacing {:.4g} d)",
                                      phi, n, a / d));
-    PeriodicDemSettings ps;
-    ps.box = {L, L, L};
-    ps.shear_rate = shear_rate;
-    ps.dt = granular_time_step(m);
-    PeriodicDem dem(granular_species(m), granular_contact(m), m.contact_end, ps);
+    DemSettings ds;
+    ds.box_lo = {0, 0, 0};
+    ds.box_hi = {L, L, L};
+    ds.boundary = boundary;
+    if (shear_rate == 0.0 && boundary[2] == Boundary::LeesEdwards) ds.boundary[2] = Boundary::Periodic;
+    ds.shear_rate = shear_rate;
+    ds.gravity = {0, 0, 0};
+    ds.dt = granular_time_step(m);
+    ds.skin_fraction = 0.3;
+    ds.threads = 1;
+    DemSystem dem({granular_species(m)}, granular_table(m), ds);
+    dem.measure_contacts(true);
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> jitter(-0.5 * (a - d), 0.5 * (a - d));
     std::normal_distribution<double> gauss(0.0, 1.0);
     std::vector<int> order(static_cast<std::size_t>(sites) * sites * sites);
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
     std::shuffle(order.begin(), order.end(), rng);
+    const Species sp = granular_species(m);
+    Particles& p = dem.particles();
     for (int k = 0; k < n; ++k) {
         const int s = order[k], ix = s % sites, iy = (s / sites) % sites, iz = s / (sites * sites);
         const double z = (iz + 0.5) * a + jitter(rng);
-        dem.add((ix + 0.5) * a + jitter(rng), (iy + 0.5) * a + jitter(rng), z, gauss(rng), gauss(rng), gauss(rng));
+        const double x = (ix + 0.5) * a + jitter(rng), y = (iy + 0.5) * a + jitter(rng);
+        const double vx = gauss(rng), vy = gauss(rng), vz = gauss(rng);
+        p.add(sp, 0, x, y, z, vx, vy, vz);
     }
-    Particles& p = dem.particles();
+    for (std::size_t q = 0; q < p.id.size(); ++q) p.id[q] = static_cast<std::int64_t>(q);
     double mean[3] = {0, 0, 0};
     for (std::size_t i = 0; i < p.size(); ++i) mean[0] += p.vx[i], mean[1] += p.vy[i], mean[2] += p.vz[i];
     for (double& v : mean) v /= n;
@@ -82,7 +93,7 @@ PeriodicDem make_scene(const GranularMaterial& m, int n, double phi, double shea
     }
     const double scale = std::sqrt(3.0 * n * theta / c2);
     for (std::size_t i = 0; i < p.size(); ++i) {
-        p.vx[i] = scale * p.vx[i] + dem.mean_flow(p.z[i]);
+        p.vx[i] = scale * p.vx[i] + dem.domain().mean_flow(p.z[i]);
         p.vy[i] *= scale, p.vz[i] *= scale;
     }
     dem.initialise();
@@ -90,24 +101,33 @@ PeriodicDem make_scene(const GranularMaterial& m, int n, double phi, double shea
 }
 
 // Θ = Σ|c|²/(3N) with c the velocity about the mean flow (equal masses); also Σ m c⊗c.
-double peculiar_theta(const PeriodicDem& dem, double* kinetic = nullptr) {
+double peculiar_theta(const DemSystem& dem, double* kinetic = nullptr) {
     const Particles& p = dem.particles();
     double k[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const double c[3] = {p.vx[i] - dem.mean_flow(p.z[i]), p.vy[i], p.vz[i]};
+        const double c[3] = {p.vx[i] - dem.domain().mean_flow(p.z[i]), p.vy[i], p.vz[i]};
         const double mass = 1.0 / p.inv_mass[i];
         for (int r = 0; r < 3; ++r)
             for (int s = 0; s < 3; ++s) k[3 * r + s] += mass * c[r] * c[s];
     }
     if (kinetic) std::copy(k, k + 9, kinetic);
-    const double mass = dem.species().mass();
+    const double mass = dem.species().front().mass();
     return (k[0] + k[4] + k[8]) / (3.0 * mass * static_cast<double>(p.size()));
 }
 
+// Θ_rot = Σ I ω·ω/(3 N m) (equal spheres).
+double rotational_theta(const DemSystem& dem) {
+    const Particles& p = dem.particles();
+    double s = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        s += (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]) * p.inv_mass[i] / p.inv_inertia[i];
+    return s / (3.0 * static_cast<double>(p.size()));
+}
+
 // Runs chunks of `chunk` steps until `collisions` contacts have begun in total.
-void run_until_collisions(PeriodicDem& dem, long collisions, long chunk, long max_steps) {
+void run_until_collisions(DemSystem& dem, long collisions, long chunk, long max_steps) {
     const long start = dem.counters().steps;
-    while (dem.counters().collisions < collisions) {
+    while (dem.measurements().collisions < collisions) {
         dem.run(chunk);
         if (dem.counters().steps - start > max_steps)
             throw SolverError(fmt::format("granular scene: fewer than {} collisions after {} steps; the box is too "
@@ -117,16 +137,25 @@ void run_until_collisions(PeriodicDem& dem, long collisions, long chunk, long ma
 }
 }  // namespace
 
-ContactCoefficients granular_contact(const GranularMaterial& m, bool elastic) {
-    ContactCoefficients c;
-    c.k_n = m.k_n;
-    c.m_eff = 0.5 * granular_species(m).mass();
-    c.eta_n = elastic ? 0.0 : damping_from_restitution(m.k_n, c.m_eff, m.e_n, m.contact_end);
-    c.t_c = collision_time(m.k_n, c.m_eff, c.eta_n, m.contact_end);
-    return c;
+ContactTable granular_table(const GranularMaterial& m, bool elastic) {
+    MaterialPairParams p;
+    p.k_n = m.k_n;
+    p.e_n = elastic ? 1.0 : m.e_n;
+    p.k_t_ratio = m.k_t_ratio;
+    p.eta_t_ratio = m.eta_t_ratio;
+    p.friction = elastic ? 0.0 : m.friction;
+    p.rolling_friction = elastic ? 0.0 : m.rolling_friction;
+    p.youngs_modulus = m.youngs_modulus;
+    p.poisson_ratio = m.poisson_ratio;
+    ContactModelChoice choice{m.model, m.contact_end, m.impact_speed};
+    return ContactTable({granular_species(m)}, {"grain"}, {{{"grain", "grain"}, p}, {{"grain", "wall"}, p}}, choice);
 }
 
-double granular_time_step(const GranularMaterial& m) { return m.dt_fraction * granular_contact(m).t_c; }
+ContactCoefficients granular_contact(const GranularMaterial& m, bool elastic) {
+    return granular_table(m, elastic).pair(0, 0);
+}
+
+double granular_time_step(const GranularMaterial& m) { return m.dt_fraction * granular_table(m).min_collision_time(); }
 
 double enskog_collision_frequency(double phi, double d, double theta) {
     return 24.0 * phi * g0_cs(phi) * std::sqrt(theta / kPi) / d;
@@ -157,28 +186,68 @@ double kt_shear_rate(double phi, double d, double rho, double e, double theta) {
     return std::sqrt(theta / kt_shear_theta(phi, d, rho, e, 1.0));
 }
 
-double binary_restitution(const GranularMaterial& m, double impact_speed) {
+namespace {
+// Two spheres in a periodic box of 10 d approaching along x with relative velocity (v_n, v_t, 0),
+// run until they separate again; returns the system.
+DemSystem binary_collision(const GranularMaterial& m, double vn, double vt) {
     check_material(m);
     const double d = m.diameter, L = 10.0 * d;
-    PeriodicDemSettings ps;
-    ps.box = {L, L, L};
-    ps.dt = granular_time_step(m);
-    ps.max_overlap_fraction = 0.5;
-    PeriodicDem dem(granular_species(m), granular_contact(m), m.contact_end, ps);
+    DemSettings ds;
+    ds.box_lo = {0, 0, 0};
+    ds.box_hi = {L, L, L};
+    ds.boundary = {Boundary::Periodic, Boundary::Periodic, Boundary::Periodic};
+    ds.gravity = {0, 0, 0};
+    ds.dt = granular_time_step(m);
+    ds.max_overlap_fraction = 0.5;
+    ds.skin_fraction = 0.3;
+    ds.threads = 1;
+    DemSystem dem({granular_species(m)}, granular_table(m), ds);
+    const Species sp = granular_species(m);
     const double gap = 0.01 * d;
-    dem.add(0.5 * L - 0.5 * (d + gap), 0.5 * L, 0.5 * L, 0.5 * impact_speed, 0, 0);
-    dem.add(0.5 * L + 0.5 * (d + gap), 0.5 * L, 0.5 * L, -0.5 * impact_speed, 0, 0);
+    dem.particles().add(sp, 0, 0.5 * L - 0.5 * (d + gap), 0.5 * L, 0.5 * L, 0.5 * vn, 0.5 * vt, 0);
+    dem.particles().add(sp, 0, 0.5 * L + 0.5 * (d + gap), 0.5 * L, 0.5 * L, -0.5 * vn, -0.5 * vt, 0);
+    dem.particles().id = {0, 1};
     dem.initialise();
-    const long limit = static_cast<long>(20.0 * granular_contact(m).t_c / ps.dt) + 10;
+    const long limit = static_cast<long>(20.0 * granular_table(m).min_collision_time() / ds.dt) + 10;
     bool touched = false;
     for (long s = 0; s < limit; ++s) {
         dem.step();
         const Particles& p = dem.particles();
-        const double r = std::fabs(p.x[1] - p.x[0]);
+        const double rx = p.x[1] - p.x[0], ry = p.y[1] - p.y[0], rz = p.z[1] - p.z[0];
+        const double r = std::sqrt(rx * rx + ry * ry + rz * rz);
         if (r < d) touched = true;
-        if (touched && r >= d && dem.elastic_energy() == 0.0) return (p.vx[1] - p.vx[0]) / impact_speed;
+        if (touched && r >= d && dem.elastic_energy() == 0.0) return dem;
     }
-    throw SolverError("binary_restitution: the collision did not end within 20 t_c");
+    throw SolverError("binary collision: the collision did not end within 20 t_c");
+}
+// Index of the particle that started on the left (the list may reorder them).
+std::size_t left(const Particles& p) { return p.id[0] == 0 ? 0 : 1; }
+}  // namespace
+
+double binary_restitution(const GranularMaterial& m, double impact_speed) {
+    const DemSystem dem = binary_collision(m, impact_speed, 0.0);
+    const Particles& p = dem.particles();
+    const std::size_t a = left(p), b = 1 - a;
+    return (p.vx[b] - p.vx[a]) / impact_speed;
+}
+
+double binary_tangential_restitution(const GranularMaterial& m, double normal_speed, double tangential_speed) {
+    if (!(tangential_speed > 0.0)) throw InputError("binary_tangential_restitution: the tangential speed must be positive");
+    const DemSystem dem = binary_collision(m, normal_speed, tangential_speed);
+    const Particles& p = dem.particles();
+    const std::size_t a = left(p), b = 1 - a;
+    double n[3] = {p.x[b] - p.x[a], p.y[b] - p.y[a], p.z[b] - p.z[a]};
+    const double r = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n) c /= r;
+    const double ra = p.radius[a];
+    // g = v_a − v_b − r n × (ω_a + ω_b), its part in the tangent plane, along the initial y.
+    const double W[3] = {p.wx[a] + p.wx[b], p.wy[a] + p.wy[b], p.wz[a] + p.wz[b]};
+    const double g[3] = {p.vx[a] - p.vx[b] - ra * (n[1] * W[2] - n[2] * W[1]),
+                         p.vy[a] - p.vy[b] - ra * (n[2] * W[0] - n[0] * W[2]),
+                         p.vz[a] - p.vz[b] - ra * (n[0] * W[1] - n[1] * W[0])};
+    const double gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    const double gty = g[1] - gn * n[1];
+    return -gty / tangential_speed;
 }
 
 BlockStats block_average(const std::vector<double>& x, int blocks) {
@@ -213,44 +282,48 @@ BlockStats block_average(const std::vector<double>& x, int blocks) {
 CoolingResult run_cooling(const GranularMaterial& m, const CoolingSettings& s) {
     if (!(s.theta0 > 0.0) || !(s.duration > 0.0) || s.samples < 4)
         throw InputError("cooling scene: theta0 and duration must be positive and samples >= 4");
-    PeriodicDem dem = make_scene(m, s.particles, s.solid_fraction, 0.0, s.theta0, s.seed);
+    DemSystem dem = make_scene(m, s.particles, s.solid_fraction, 0.0, s.theta0, s.seed,
+                               {Boundary::Periodic, Boundary::Periodic, Boundary::Periodic});
     const double dt = dem.dt(), n = s.particles;
+    const double volume = dem.domain().length(0) * dem.domain().length(1) * dem.domain().length(2);
     // Elastic thermalisation: the lattice start relaxes to a fluid pair structure.
-    dem.set_contact(granular_contact(m, true));
+    dem.set_contacts(granular_table(m, true));
     const double omega0 = enskog_collision_frequency(s.solid_fraction, m.diameter, s.theta0);
     const long chunk = std::max(1L, static_cast<long>(0.1 / (omega0 * dt)));
     run_until_collisions(dem, static_cast<long>(0.5 * s.warmup_collisions * n), chunk,
                          static_cast<long>(1000.0 * chunk * std::max(1.0, s.warmup_collisions)));
-    dem.set_contact(granular_contact(m));
+    dem.set_contacts(granular_table(m));
     Particles& p = dem.particles();
     const double scale = std::sqrt(s.theta0 / peculiar_theta(dem));
     for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] *= scale, p.vy[i] *= scale, p.vz[i] *= scale;
 
     CoolingResult r;
     r.solid_fraction = s.solid_fraction;
-    r.box = dem.settings().box[0];
+    r.box = dem.domain().length(0);
     r.particles = s.particles;
     const double t_end = s.duration / haff_inverse_time(s.solid_fraction, m.diameter, s.theta0, m.e_n);
     const long per = std::max(1L, static_cast<long>(std::ceil(t_end / dt / s.samples)));
     const double t0 = dem.time();
     r.t.push_back(0.0);
     r.theta.push_back(peculiar_theta(dem));
+    r.theta_rot.push_back(rotational_theta(dem));
     r.theta0 = r.theta.front();
-    long c_prev = dem.counters().collisions;
-    double d_prev = dem.counters().dissipated;
-    dem.reset_overlap_record();
+    long c_prev = dem.measurements().collisions;
+    double d_prev = dem.measurements().dissipated();
+    dem.reset_max_overlap();
     for (int k = 0; k < s.samples; ++k) {
         dem.run(per);
         const double th = peculiar_theta(dem), span = per * dt;
         r.t.push_back(dem.time() - t0);
         r.theta.push_back(th);
-        r.omega.push_back(2.0 * static_cast<double>(dem.counters().collisions - c_prev) / (n * span));
-        r.gamma.push_back((dem.counters().dissipated - d_prev) / (dem.volume() * span));
+        r.theta_rot.push_back(rotational_theta(dem));
+        r.omega.push_back(2.0 * static_cast<double>(dem.measurements().collisions - c_prev) / (n * span));
+        r.gamma.push_back((dem.measurements().dissipated() - d_prev) / (volume * span));
         r.theta_mid.push_back(0.5 * (th + r.theta[r.theta.size() - 2]));
-        c_prev = dem.counters().collisions;
-        d_prev = dem.counters().dissipated;
+        c_prev = dem.measurements().collisions;
+        d_prev = dem.measurements().dissipated();
     }
-    r.collisions = dem.counters().collisions;
+    r.collisions = dem.measurements().collisions;
     r.steps = dem.counters().steps;
     r.max_overlap = dem.counters().max_overlap_fraction;
     spdlog::debug("cooling phi = {}: {} particles, box {:.4g} m, {} steps, {} collisions, max overlap {:.3f}%",
@@ -264,21 +337,24 @@ ShearResult run_shear(const GranularMaterial& m, const ShearSettings& s) {
     const double phi = s.solid_fraction, d = m.diameter;
     const double rate = s.shear_rate > 0.0 ? s.shear_rate : kt_shear_rate(phi, d, m.density, m.e_n, s.theta_target);
     const double theta_start = kt_shear_theta(phi, d, m.density, m.e_n, rate);
-    PeriodicDem dem = make_scene(m, s.particles, phi, rate, theta_start, s.seed);
-    const double dt = dem.dt(), n = s.particles, V = dem.volume();
+    if (s.boundary[2] != Boundary::LeesEdwards)
+        throw InputError("shear scene: the z boundary must be lees_edwards (the imposed shear)");
+    DemSystem dem = make_scene(m, s.particles, phi, rate, theta_start, s.seed, s.boundary);
+    const double dt = dem.dt(), n = s.particles;
+    const double V = dem.domain().length(0) * dem.domain().length(1) * dem.domain().length(2);
     const long per = std::max(1L, static_cast<long>(0.2 / (enskog_collision_frequency(phi, d, theta_start) * dt)));
     run_until_collisions(dem, static_cast<long>(0.5 * s.warmup_collisions * n), per, 100000 * per);
 
-    std::vector<double> theta, pk, pc, sxz, diss, omega;
-    const long target = dem.counters().collisions + static_cast<long>(0.5 * s.average_collisions * n);
-    dem.reset_overlap_record();
-    while (dem.counters().collisions < target || theta.size() < static_cast<std::size_t>(4 * s.blocks)) {
-        const long c0 = dem.counters().collisions;
-        const double d0 = dem.counters().dissipated;
+    std::vector<double> theta, pk, pc, sxz, diss, omega, cxz, czx, canti, trot;
+    const long target = dem.measurements().collisions + static_cast<long>(0.5 * s.average_collisions * n);
+    dem.reset_max_overlap();
+    while (dem.measurements().collisions < target || theta.size() < static_cast<std::size_t>(4 * s.blocks)) {
+        const long c0 = dem.measurements().collisions;
+        const double d0 = dem.measurements().dissipated();
         double w[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
         for (long k = 0; k < per; ++k) {
             dem.step();
-            for (int c = 0; c < 9; ++c) w[c] += dem.contact_virial()[c];
+            for (int c = 0; c < 9; ++c) w[c] += dem.measurements().virial[c];
         }
         for (double& v : w) v /= static_cast<double>(per) * V;
         double kin[9];
@@ -288,13 +364,19 @@ ShearResult run_shear(const GranularMaterial& m, const ShearSettings& s) {
         pc.push_back((w[0] + w[4] + w[8]) / 3.0);
         // σ_xz symmetrised: kinetic and virial parts.
         sxz.push_back(0.5 * (kin[2] + kin[6]) + 0.5 * (w[2] + w[6]));
-        diss.push_back((dem.counters().dissipated - d0) / (V * per * dt));
-        omega.push_back(2.0 * static_cast<double>(dem.counters().collisions - c0) / (n * per * dt));
+        diss.push_back((dem.measurements().dissipated() - d0) / (V * per * dt));
+        omega.push_back(2.0 * static_cast<double>(dem.measurements().collisions - c0) / (n * per * dt));
+        cxz.push_back(w[2]), czx.push_back(w[6]), canti.push_back(w[2] - w[6]);
+        trot.push_back(rotational_theta(dem));
     }
     ShearResult r;
     r.solid_fraction = phi;
     r.shear_rate = rate;
-    r.box = dem.settings().box;
+    r.box = {dem.domain().length(0), dem.domain().length(1), dem.domain().length(2)};
+    r.contact_xz = block_average(cxz, s.blocks);
+    r.contact_zx = block_average(czx, s.blocks);
+    r.contact_antisymmetric = block_average(canti, s.blocks);
+    r.theta_rot = block_average(trot, s.blocks);
     r.theta = block_average(theta, s.blocks);
     r.pressure_kinetic = block_average(pk, s.blocks);
     r.pressure_contact = block_average(pc, s.blocks);

@@ -1,7 +1,8 @@
 #pragma once
-// Granular scenes without gas that measure what the KTGF closures need (REFERENCE.md §4–5,
-// "Extraction from DEM"), run on the periodic / Lees–Edwards box of dpm/periodic_dem.hpp with
-// smooth (frictionless) linear spring–dashpot spheres:
+// Granular scenes without gas that measure what the KTGF closures need (the kinetic-theory
+// quantities Θ, p, μ, Γ of docs/validation/dpm.md), run by the DEM engine of every scene
+// (dpm/dem_system.hpp) in a periodic (cooling) or Lees–Edwards (shear) box with the contact model
+// of the material — frictional, rolling-resistant or Hertzian as the DPM it describes:
 //
 //   homogeneous cooling: a periodic box at solids fraction φ, Maxwellian velocities (seeded),
 //     thermalised elastically, then cooling: Θ(t) = ⅓⟨c·c⟩, the collision frequency per particle
@@ -13,24 +14,33 @@
 //     standard error σ and the effective number of independent samples N_eff.
 //
 // Units: SI throughout (Θ in m²/s²). Θ follows the KTGF convention (per unit mass), so the
-// "temperature" T of REFERENCE.md §4 is m Θ.
+// temperature T is m Θ; the rotational temperature is Θ_rot = I⟨ω·ω⟩/(3m).
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "dpm/contact_model.hpp"
+#include "dpm/domain/domain.hpp"
 
 namespace mlf::dpm {
 
 struct GranularMaterial {
     double diameter = 1e-3;  // m
     double density = 2500;   // kg/m³
-    double k_n = 1000;       // N/m
+    double k_n = 1000;       // N/m (normal "linear")
     double e_n = 0.9;        // input restitution of the spring–dashpot
     ContactEnd contact_end = ContactEnd::Overlap;
     double dt_fraction = 0.04;  // Δt / t_c
+    // The contact model (dpm/contact/model.hpp) and the coefficients of its families; the
+    // defaults are smooth spheres (friction 0).
+    ContactModelNames model;
+    double friction = 0.0, k_t_ratio = 2.0 / 7.0, eta_t_ratio = 0.5, rolling_friction = 0.0;
+    double youngs_modulus = 6.3e10, poisson_ratio = 0.25, impact_speed = 1.0;  // normal "hertz"
 };
 
+// The contact table of the material (one species "grain"; walls of the same material);
+// `elastic`: e_n = 1 and no friction or rolling resistance (the thermalisation before cooling).
+ContactTable granular_table(const GranularMaterial& m, bool elastic = false);
 ContactCoefficients granular_contact(const GranularMaterial& m, bool elastic = false);
 double granular_time_step(const GranularMaterial& m);
 
@@ -54,6 +64,10 @@ double kt_shear_rate(double phi, double d, double rho, double e, double theta);
 // Restitution the discrete integrator returns in a head-on binary collision at `impact_speed`
 // (relative normal speed, m/s): the effective e of the soft-sphere input.
 double binary_restitution(const GranularMaterial& m, double impact_speed);
+// Tangential restitution β = −g_t'·ĝ_t/|g_t| of an oblique binary collision of non-rotating
+// spheres (g_t the relative contact-point velocity in the tangent plane): −1 smooth, +1 perfectly
+// rough. For a Coulomb spring it depends on the impact angle unless the contact sticks throughout.
+double binary_tangential_restitution(const GranularMaterial& m, double normal_speed, double tangential_speed);
 
 struct BlockStats {
     double mean = 0, sigma = 0;  // mean and its standard error
@@ -75,7 +89,7 @@ struct CoolingSettings {
 struct CoolingResult {
     double solid_fraction = 0, box = 0, theta0 = 0;
     int particles = 0;
-    std::vector<double> t, theta;                // samples, t = 0 at the start of cooling
+    std::vector<double> t, theta, theta_rot;     // samples, t = 0 at the start of cooling
     std::vector<double> omega, gamma, theta_mid;  // per interval: ω [1/s], Γ [W/m³], mean Θ
     long collisions = 0, steps = 0;
     double max_overlap = 0;
@@ -91,6 +105,8 @@ struct ShearSettings {
     double average_collisions = 80;    // per particle, averaged
     int blocks = 10;
     std::uint64_t seed = 1;
+    // Boundary kinds along x, y, z (z Lees–Edwards; y may be walls: shear between side walls).
+    std::array<Boundary, 3> boundary{Boundary::Periodic, Boundary::Periodic, Boundary::LeesEdwards};
 };
 
 struct ShearResult {
@@ -101,6 +117,9 @@ struct ShearResult {
     // Dimensionless groups of REFERENCE.md §5, block-averaged sample by sample:
     // p/(ε_sρ_sΘ), μ/(ρ_s d√Θ), Γd/(ρ_sΘ^{3/2}).
     BlockStats pressure_group, viscosity_group, dissipation_group;
+    // Contact stress components σ_xz, σ_zx (W/V) and their difference (zero in the mean: the
+    // antisymmetric part balances the mean rate of change of the particles' spin); Θ_rot.
+    BlockStats contact_xz, contact_zx, contact_antisymmetric, theta_rot;
     double theta_bagnold = 0;  // K₃γ̇²/(K₄ε_s) at this γ̇ and the input e
     double theta_kt = 0;       // kt_shear_theta at this γ̇ and the input e
     long steps = 0;

@@ -9,27 +9,41 @@
 
 namespace mlf::dpm {
 
-void NeighborList::configure(double skin, double max_diameter, const double box_lo[3], const double box_hi[3],
-                             std::size_t particles) {
+void NeighborList::configure(double skin, double max_diameter, const Domain& domain, std::size_t particles) {
     if (!(skin > 0.0)) throw InputError(fmt::format("neighbour skin {} m must be positive", skin));
     skin_ = skin;
-    cell_ = max_diameter + skin;
+    double cell = max_diameter + skin;
     // Never more than ~8 cells per particle: a dilute system (one falling sphere in a tall box)
     // would otherwise clear millions of empty cells at every rebuild.
     double volume = 1.0;
-    for (int a = 0; a < 3; ++a) volume *= box_hi[a] - box_lo[a];
+    for (int a = 0; a < 3; ++a) volume *= domain.length(a);
     const double max_cells = std::max(64.0, 8.0 * static_cast<double>(particles));
-    if (volume / (cell_ * cell_ * cell_) > max_cells) cell_ = std::cbrt(volume / max_cells);
+    if (volume / (cell * cell * cell) > max_cells) cell = std::cbrt(volume / max_cells);
+    sheared_ = domain.sheared();
     for (int a = 0; a < 3; ++a) {
-        lo_[a] = box_lo[a];
-        nc_[a] = std::max(1, static_cast<int>(std::floor((box_hi[a] - box_lo[a]) / cell_)));
+        lo_[a] = domain.lo[a];
+        len_[a] = domain.length(a);
+        periodic_[a] = domain.periodic(a);
+        nc_[a] = std::max(1, static_cast<int>(std::floor(len_[a] / cell)));
+        cell_[a] = cell;
+        if (periodic_[a]) {
+            if (nc_[a] < 3)
+                throw InputError(fmt::format(
+                    "dpm: the periodic box edge {} = {:.4g} m is shorter than 3 (d_max + skin) = {:.4g} m; use a "
+                    "larger box (more particles) or a smaller skin",
+                    "xyz"[a], len_[a], 3.0 * (max_diameter + skin)));
+            cell_[a] = len_[a] / nc_[a];  // cells tile the period exactly
+        }
     }
     builds_ = 0;
 }
 
-bool NeighborList::needs_rebuild(const Particles& p, int threads) const {
+bool NeighborList::needs_rebuild(const Particles& p, int threads, double offset) const {
     if (x0_.size() != p.size()) return true;
-    const double limit2 = 0.25 * skin_ * skin_;
+    const double drift = std::fabs(offset - offset_at_build_);
+    if (drift >= skin_) return true;
+    const double half = 0.5 * (skin_ - drift);
+    const double limit2 = drift == 0.0 ? 0.25 * skin_ * skin_ : half * half;
     const std::size_t n = p.size();
     bool rebuild = false;
 #pragma omp parallel for reduction(|| : rebuild) schedule(static) num_threads(threads) if (threads > 1)
@@ -45,19 +59,24 @@ struct OldPair {
     std::uint32_t a, b;
     double h[3];
 };
+struct Candidate {
+    std::uint32_t b;
+    ImageShift s;
+};
 }  // namespace
 
-void NeighborList::rebuild(Particles& p, std::vector<double>& wall_history) {
+void NeighborList::rebuild(Particles& p, std::vector<double>& wall_history, double offset) {
     const std::size_t n = p.size();
     const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
+    const bool images = periodic_[0] || periodic_[1] || periodic_[2];
+    auto cell_index = [&](double v, int a) {
+        return std::clamp(static_cast<int>(std::floor((v - lo_[a]) / cell_[a])), 0, nc_[a] - 1);
+    };
     // 1. Bin by cell (counting sort) to get the new order.
     cell_of_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        int c[3];
-        const double pos[3] = {p.x[i], p.y[i], p.z[i]};
-        for (int a = 0; a < 3; ++a)
-            c[a] = std::clamp(static_cast<int>(std::floor((pos[a] - lo_[a]) / cell_)), 0, nc_[a] - 1);
-        cell_of_[i] = static_cast<std::uint32_t>(c[0] + nc_[0] * (c[1] + nc_[1] * static_cast<std::size_t>(c[2])));
+        const int cx = cell_index(p.x[i], 0), cy = cell_index(p.y[i], 1), cz = cell_index(p.z[i], 2);
+        cell_of_[i] = static_cast<std::uint32_t>(cx + nc_[0] * (cy + nc_[1] * static_cast<std::size_t>(cz)));
     }
     cell_start_.assign(ncell + 1, 0);
     for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
@@ -99,31 +118,76 @@ void NeighborList::rebuild(Particles& p, std::vector<double>& wall_history) {
         cell_of_.swap(cells);
     }
 
-    // 4. Half list: for particle a, every b > a within r_a + r_b + skin in the 27 surrounding cells.
+    // 4. Half list: for particle a, every b > a within r_a + r_b + skin in the 27 surrounding cells
+    //    (their periodic images along periodic axes).
     offsets_.assign(n + 1, 0);
     neighbors_.clear();
+    shifts_.clear();
     neighbors_.reserve(n * 8);
-    std::vector<std::uint32_t> row;
+    if (images) shifts_.reserve(n * 8);
+    std::vector<Candidate> row;
     for (std::size_t a = 0; a < n; ++a) {
         row.clear();
         const std::uint32_t c = cell_of_[a];
         const int cx = static_cast<int>(c % nc_[0]), cy = static_cast<int>((c / nc_[0]) % nc_[1]),
                   cz = static_cast<int>(c / (static_cast<std::size_t>(nc_[0]) * nc_[1]));
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+            int Z = cz + dz, sz = 0;
+            if (Z < 0 || Z >= nc_[2]) {
+                if (!periodic_[2]) continue;
+                sz = Z < 0 ? -1 : 1;
+                Z -= sz * nc_[2];
+            }
+            // Images of the layer sz sit at x_b + sz Δ: search around x_a − sz Δ.
+            int cxs = cx;
+            if (sheared_ && sz != 0) {
+                double xs = p.x[a] - sz * offset - lo_[0];
+                xs -= len_[0] * std::floor(xs / len_[0]);
+                cxs = std::min(nc_[0] - 1, static_cast<int>(xs / cell_[0]));
+            }
+            for (int dy = -1; dy <= 1; ++dy) {
+                int Y = cy + dy;
+                if (Y < 0 || Y >= nc_[1]) {
+                    if (!periodic_[1]) continue;
+                    Y = (Y + nc_[1]) % nc_[1];
+                }
                 for (int dx = -1; dx <= 1; ++dx) {
-                    const int X = cx + dx, Y = cy + dy, Z = cz + dz;
-                    if (X < 0 || Y < 0 || Z < 0 || X >= nc_[0] || Y >= nc_[1] || Z >= nc_[2]) continue;
+                    int X = cxs + dx;
+                    if (X < 0 || X >= nc_[0]) {
+                        if (!periodic_[0]) continue;
+                        X = (X + nc_[0]) % nc_[0];
+                    }
                     const std::size_t nb = X + nc_[0] * (Y + nc_[1] * static_cast<std::size_t>(Z));
                     for (std::uint32_t b = cell_start_[nb]; b < cell_start_[nb + 1]; ++b) {
                         if (b <= a) continue;
-                        const double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+                        double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+                        ImageShift s;
+                        if (images) {
+                            rx += sz * offset;
+                            rz += sz * len_[2];
+                            s.z = static_cast<std::int8_t>(sz);
+                            if (periodic_[0]) {
+                                const double k = -std::round(rx / len_[0]);
+                                rx += k * len_[0];
+                                s.x = static_cast<std::int8_t>(k);
+                            }
+                            if (periodic_[1]) {
+                                const double k = -std::round(ry / len_[1]);
+                                ry += k * len_[1];
+                                s.y = static_cast<std::int8_t>(k);
+                            }
+                        }
                         const double cut = p.radius[a] + p.radius[b] + skin_;
-                        if (rx * rx + ry * ry + rz * rz < cut * cut) row.push_back(b);
+                        if (rx * rx + ry * ry + rz * rz < cut * cut) row.push_back({b, s});
                     }
                 }
-        std::sort(row.begin(), row.end());
-        neighbors_.insert(neighbors_.end(), row.begin(), row.end());
+            }
+        }
+        std::sort(row.begin(), row.end(), [](const Candidate& l, const Candidate& r) { return l.b < r.b; });
+        for (const Candidate& k : row) {
+            neighbors_.push_back(k.b);
+            if (images) shifts_.push_back(k.s);
+        }
         offsets_[a + 1] = static_cast<std::uint32_t>(neighbors_.size());
     }
 
@@ -139,6 +203,7 @@ void NeighborList::rebuild(Particles& p, std::vector<double>& wall_history) {
         }
     }
     x0_ = p.x, y0_ = p.y, z0_ = p.z;
+    offset_at_build_ = offset;
     ++builds_;
 }
 

@@ -212,6 +212,11 @@ void ktgf_from_dpm(Case& c, Manifest& m) {
     take("k_n", contact.real("k_n"));
     take("e_n", contact.real("e_n"));
     take("contact_end", contact.string("contact_end"));
+    // The full contact model, so the scenes are frictional (rolling-resistant, Hertzian) when the DPM is.
+    for (const char* key : {"normal", "tangential", "rolling", "cohesion"}) take(key, contact.string(key));
+    for (const char* key : {"friction", "k_t_ratio", "eta_t_ratio", "rolling_friction", "youngs_modulus",
+                            "poisson_ratio", "impact_speed"})
+        take(key, contact.real(key));
     m.add_choice("ktgf.material", "the [dpm] particles",
                  fmt::format("the closures are fitted for the material the DPM simulates: from [dpm] the granular scenes "
                              "take {} (keys set in [ktgf] are kept)",

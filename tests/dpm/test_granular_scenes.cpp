@@ -1,8 +1,8 @@
-// Granular scenes of the KTGF extraction (dpm/granular_scenes.hpp, dpm/periodic_dem.hpp):
-// unit tests of the Lees–Edwards images and of the stress accumulation on two-particle
-// configurations with a known contact force, and validations of homogeneous cooling against
-// Haff's law and the Enskog collision frequency (REFERENCE.md §4) and of simple shear against
-// Bagnold scaling Θ = K₃γ̇²/(K₄ε_s) (REFERENCE.md §5).
+// Granular scenes of the KTGF extraction (dpm/granular_scenes.hpp) on the DEM engine's periodic
+// and Lees–Edwards domains (dpm/domain/): unit tests of the Lees–Edwards images and of the stress
+// accumulation on two-particle configurations with a known contact force, and validations of
+// homogeneous cooling against Haff's law and the Enskog collision frequency and of simple shear
+// against Bagnold scaling Θ = K₃γ̇²/(K₄ε_s) (docs/validation/dpm.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,8 +14,8 @@
 #include "closures/ktgf/dissipation_lun.hpp"
 #include "closures/ktgf/g0_carnahan_starling.hpp"
 #include "core/errors.hpp"
+#include "dpm/dem_system.hpp"
 #include "dpm/granular_scenes.hpp"
-#include "dpm/periodic_dem.hpp"
 
 using namespace mlf;
 using namespace mlf::dpm;
@@ -24,16 +24,31 @@ namespace {
 
 constexpr double kD = 1e-3;
 
-PeriodicDem two_particle_box(double shear_rate, double edge) {
+DemSystem two_particle_box(double shear_rate, double edge) {
     GranularMaterial m;
-    PeriodicDemSettings s;
-    s.box = {edge, edge, edge};
+    DemSettings s;
+    s.box_hi = {edge, edge, edge};
+    s.boundary = {Boundary::Periodic, Boundary::Periodic,
+                  shear_rate != 0.0 ? Boundary::LeesEdwards : Boundary::Periodic};
     s.shear_rate = shear_rate;
+    s.gravity = {0, 0, 0};
     s.dt = granular_time_step(m);
-    Species sp;
-    sp.diameter = m.diameter;
-    sp.density = m.density;
-    return PeriodicDem(sp, granular_contact(m), m.contact_end, s);
+    s.skin_fraction = 0.3;
+    s.threads = 1;
+    DemSystem dem({Species{"grain", m.diameter, m.density, 0}}, granular_table(m), s);
+    dem.measure_contacts(true);
+    return dem;
+}
+
+void add(DemSystem& dem, double x, double y, double z, double vx = 0, double vy = 0, double vz = 0) {
+    auto& p = dem.particles();
+    p.add(dem.species()[0], 0, x, y, z, vx, vy, vz);
+    p.id.back() = static_cast<std::int64_t>(p.size() - 1);
+}
+
+// Index of the particle added as `id` (the list sorts particles by cell).
+std::size_t at(const Particles& p, std::int64_t id) {
+    return static_cast<std::size_t>(std::find(p.id.begin(), p.id.end(), id) - p.id.begin());
 }
 
 }  // namespace
@@ -44,24 +59,25 @@ TEST(LeesEdwards, ImageShiftMakesTheContact) {
     const double L = 5 * kD, rate = 10.0, t = 0.026;  // Δ = γ̇ L t = 1.3 d
     const double delta = 0.01 * kD;
     for (int shifted = 0; shifted < 2; ++shifted) {
-        PeriodicDem dem = two_particle_box(rate, L);
+        DemSystem dem = two_particle_box(rate, L);
         dem.set_time(t);
         ASSERT_NEAR(dem.image_offset(), 1.3 * kD, 1e-12);
         const double xb = shifted ? 2.0 * kD - 1.3 * kD : 2.0 * kD;
-        dem.add(2.0 * kD, 2.5 * kD, 4.61 * kD, 0, 0, 0);         // a, near the top
-        dem.add(xb, 2.5 * kD, 0.6 * kD, 0, 0, 0);  // b; image at z = 5.6 d
+        add(dem, 2.0 * kD, 2.5 * kD, 4.61 * kD);  // a, near the top
+        add(dem, xb, 2.5 * kD, 0.6 * kD);         // b; image at z = 5.6 d
         dem.initialise();
         const Particles& p = dem.particles();
+        const std::size_t a = at(p, 0), b = at(p, 1);
         if (!shifted) {
-            EXPECT_EQ(p.fz[0], 0.0) << "without the shift the image is 1.3 d away";
+            EXPECT_EQ(p.fz[a], 0.0) << "without the shift the image is 1.3 d away";
             continue;
         }
         // Overlap d − 0.99 d; the image moves tangentially (+γ̇L in x), so only the spring acts.
         const double k = granular_contact(GranularMaterial{}).k_n;
-        EXPECT_NEAR(p.fz[0], -k * delta, 1e-9 * k * delta);
-        EXPECT_NEAR(p.fz[1], k * delta, 1e-9 * k * delta);
-        EXPECT_NEAR(p.fx[0], 0.0, 1e-12);
-        const auto& W = dem.contact_virial();
+        EXPECT_NEAR(p.fz[a], -k * delta, 1e-9 * k * delta);
+        EXPECT_NEAR(p.fz[b], k * delta, 1e-9 * k * delta);
+        EXPECT_NEAR(p.fx[a], 0.0, 1e-12);
+        const auto& W = dem.measurements().virial;
         EXPECT_NEAR(W[8], 0.99 * kD * k * delta, 1e-9 * kD * k * delta);
         EXPECT_NEAR(W[0], 0.0, 1e-15);
     }
@@ -71,30 +87,32 @@ TEST(LeesEdwards, ImageShiftMakesTheContact) {
 // its velocity about the mean flow γ̇(z − Lz/2) is unchanged.
 TEST(LeesEdwards, WrapKeepsPeculiarVelocity) {
     const double L = 5 * kD, rate = 10.0;
-    PeriodicDem dem = two_particle_box(rate, L);
+    DemSystem dem = two_particle_box(rate, L);
     dem.set_time(0.026);
-    dem.add(2.0 * kD, 2.5 * kD, L + 0.1 * kD, 0.07, 0.0, 0.01);  // above the box
-    dem.add(4.0 * kD, 4.0 * kD, 2.5 * kD, 0, 0, 0);
-    const double c_before = 0.07 - dem.mean_flow(L + 0.1 * kD);
+    add(dem, 2.0 * kD, 2.5 * kD, L + 0.1 * kD, 0.07, 0.0, 0.01);  // above the box
+    add(dem, 4.0 * kD, 4.0 * kD, 2.5 * kD);
+    const double c_before = 0.07 - dem.domain().mean_flow(L + 0.1 * kD);
     dem.initialise();
     const Particles& p = dem.particles();
-    EXPECT_NEAR(p.z[0], 0.1 * kD, 1e-15);
-    EXPECT_NEAR(p.x[0], 2.0 * kD - 1.3 * kD, 1e-15);
-    EXPECT_NEAR(p.vx[0], 0.07 - rate * L, 1e-15);
-    EXPECT_NEAR(p.vx[0] - dem.mean_flow(p.z[0]), c_before, 1e-15);
+    const std::size_t a = at(p, 0);
+    EXPECT_NEAR(p.z[a], 0.1 * kD, 1e-15);
+    EXPECT_NEAR(p.x[a], 2.0 * kD - 1.3 * kD, 1e-15);
+    EXPECT_NEAR(p.vx[a], 0.07 - rate * L, 1e-15);
+    EXPECT_NEAR(p.vx[a] - dem.domain().mean_flow(p.z[a]), c_before, 1e-15);
+    EXPECT_NEAR(dem.counters().wrap_impulse_x, -rate * L / p.inv_mass[a], 1e-18);
 }
 
 // Oblique contact across the periodic x boundary: W = r ⊗ f with f = k δ n along r (a → b).
 TEST(PeriodicStress, OffAxisContactVirial) {
     const double L = 5 * kD;
-    PeriodicDem dem = two_particle_box(0.0, L);
-    dem.add(0.1 * kD, 2.0 * kD, 2.0 * kD, 0, 0, 0);
-    dem.add(L - 0.7 * kD, 2.55 * kD, 2.0 * kD, 0, 0, 0);  // image r_ab = (−0.8, 0.55, 0) d
+    DemSystem dem = two_particle_box(0.0, L);
+    add(dem, 0.1 * kD, 2.0 * kD, 2.0 * kD);
+    add(dem, L - 0.7 * kD, 2.55 * kD, 2.0 * kD);  // image r_ab = (−0.8, 0.55, 0) d
     dem.initialise();
-    ASSERT_EQ(dem.pair_count(), 1u);
+    ASSERT_EQ(dem.neighbor_list().pair_count(), 1u);
     const double rx = -0.8 * kD, ry = 0.55 * kD, r = std::hypot(rx, ry), delta = kD - r;
     const double k = granular_contact(GranularMaterial{}).k_n, f = k * delta;
-    const auto& W = dem.contact_virial();
+    const auto& W = dem.measurements().virial;
     EXPECT_NEAR(W[0], rx * rx / r * f, 1e-9 * f * kD);
     EXPECT_NEAR(W[1], rx * ry / r * f, 1e-9 * f * kD);
     EXPECT_NEAR(W[3], W[1], 1e-18);
@@ -102,12 +120,15 @@ TEST(PeriodicStress, OffAxisContactVirial) {
     EXPECT_NEAR(W[8], 0.0, 1e-18);
     EXPECT_GT(W[0] + W[4] + W[8], 0.0) << "repulsion is a positive (compressive) pressure";
     const Particles& p = dem.particles();
-    EXPECT_NEAR(p.fx[1], f * rx / r, 1e-9 * f);
-    EXPECT_NEAR(p.fx[0], -p.fx[1], 1e-12 * f);
+    const std::size_t a = at(p, 0), b = at(p, 1);
+    EXPECT_NEAR(p.fx[b], f * rx / r, 1e-9 * f);
+    EXPECT_NEAR(p.fx[a], -p.fx[b], 1e-12 * f);
 }
 
-TEST(PeriodicDem, RejectsSmallBoxAndLongStep) {
-    EXPECT_THROW(two_particle_box(0.0, 3.0 * kD), InputError);
+TEST(PeriodicDomain, RejectsSmallBoxAndLongStep) {
+    DemSystem small = two_particle_box(0.0, 3.0 * kD);
+    add(small, kD, kD, kD);
+    EXPECT_THROW(small.initialise(), InputError);
     GranularMaterial m;
     m.dt_fraction = 0.2;
     EXPECT_THROW(run_cooling(m, CoolingSettings{}), InputError);
