@@ -13,6 +13,7 @@
 #include "workflows/stage_cache.hpp"
 #ifdef MLF_HAVE_DPM
 #include "dpm/dpm_scene.hpp"
+#include "dpm/granular_campaign.hpp"
 #endif
 
 namespace mlf {
@@ -242,6 +243,16 @@ void check_scene_inputs(const Case& c) {
         throw InputError(fmt::format("{}: [lbm] needs phi (the solid fractions of the campaign), or a [dpm] table in a "
                                      "[workflow] case from whose scene the pipeline derives them",
                                      c.file.string()));
+#ifdef MLF_HAVE_DPM
+    // The [ktgf] cross-key checks (the shear scenes' domain) before any stage runs.
+    if (c.root.has_table("ktgf")) {
+        try {
+            dpm::granular_campaign_settings(c.root.table("ktgf"));
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: {}", c.file.string(), e.what()));
+        }
+    }
+#endif
 }
 
 void check_visited_range(const Case& c, const std::filesystem::path& dpm_manifest, Manifest& m) {

@@ -20,8 +20,7 @@ namespace mlf::dpm {
 struct TangentialCoulomb {
     // `vh`: relative contact velocity of a with respect to b at the half step; `vp`: predicted at
     // t+Δt; `vn` = vp·n. Returns the force on a in ft; with Measure, adds the energy the dashpot
-    // and the sliding took out of the pair over this step (work of F_t minus the change of the
-    // spring energy) to `dissipated`.
+    // and the sliding took out of the pair over this step to `dissipated`.
     template <bool Measure>
     static inline void force(const ContactCoefficients& c, const NormalForce& nf, double nx, double ny, double nz,
                              const double* vh, const double* vp, double vn, double dt, double* h, double* ft,
@@ -41,6 +40,7 @@ struct TangentialCoulomb {
                 hx *= s, hy *= s, hz *= s;
             }
         }
+        const double rx = hx, ry = hy, rz = hz;  // ξ(t) in the current tangent plane
         hx += shx * dt, hy += shy * dt, hz += shz * dt;
         const double k_t = nf.k_t, eta_t = nf.eta_t;
         double ftx = -k_t * hx - eta_t * vtx, fty = -k_t * hy - eta_t * vty, ftz = -k_t * hz - eta_t * vtz;
@@ -59,8 +59,13 @@ struct TangentialCoulomb {
             }
         }
         if constexpr (Measure) {
+            // Work of F_t over the step minus the change of the spring energy, with the spring part
+            // of F_t taken at the step's midpoint, −k (ξ(t) + ξ(t+Δt))/2 (velocity Verlet applies the
+            // force on both sides of the step): exactly η_t v_t·v_t Δt while sticking, the slip
+            // work k ξ̄·(ξ_trial − ξ(t+Δt)) while sliding.
             const double e_new = 0.5 * k_t * (hx * hx + hy * hy + hz * hz);
-            dissipated += -(ftx * shx + fty * shy + ftz * shz) * dt - (e_new - 0.5 * k_t * h2);
+            const double gx = ftx - 0.5 * k_t * (rx - hx), gy = fty - 0.5 * k_t * (ry - hy), gz = ftz - 0.5 * k_t * (rz - hz);
+            dissipated += -(gx * shx + gy * shy + gz * shz) * dt - (e_new - 0.5 * k_t * h2);
         }
         h[0] = hx, h[1] = hy, h[2] = hz;
         ft[0] = ftx, ft[1] = fty, ft[2] = ftz;

@@ -7,12 +7,27 @@ mlf_add_test(test_granular_scenes SOURCES test_granular_scenes.cpp DEPENDS mlf::
 mlf_add_test(test_packed_bed SOURCES test_packed_bed.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 120)
 mlf_add_test(test_statistics SOURCES test_statistics.cpp DEPENDS mlf::dpm LABELS unit)
 mlf_add_test(test_dpm_scene SOURCES test_dpm_scene.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)
-# Every [dpm] scene of cases/ passes the strict schema and the cross-key checks.
-foreach(scene packed_bed single_bubble single_bubble_koch_hill bubbling_bed bubbling_bed_reduced bubbling_bed_reduced_2ms)
-  mlf_add_cli_test(dpm_check_${scene} COMMAND check cases/dpm_${scene}.toml LABELS unit)
-endforeach()
 add_test(NAME dpm_run_bad_jet_exits_2
          COMMAND sh -c "\"$1\" run tests/dpm/bad_jet_case.toml --out \"$2\"; test $? -eq 2 && test ! -e \"$2/series.csv\"" sh
                  $<TARGET_FILE:mlf> ${CMAKE_CURRENT_BINARY_DIR}/bad_jet_run
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(dpm_run_bad_jet_exits_2 PROPERTIES LABELS unit TIMEOUT 60)
+mlf_add_test(test_dem_engine SOURCES test_dem_engine.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 120)
+# Bad contact input: an unknown family (file:line, did-you-mean) and Lees-Edwards shear with walls
+# along the sheared axis (both keys named), each exit status 2.
+add_test(NAME dpm_check_unknown_contact_family_exits_2
+         COMMAND sh -c "out=$(\"$1\" check tests/dpm/bad_contact_family.toml 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'bad_contact_family.toml:8' && echo \"$out\" | grep -q \"did you mean 'hertz'\"" sh
+                 $<TARGET_FILE:mlf>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME ktgf_check_lees_edwards_with_walls_exits_2
+         COMMAND sh -c "out=$(\"$1\" check tests/dpm/bad_shear_domain.toml 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'x = \"walls\" (line 6)' && echo \"$out\" | grep -q 'z = \"lees_edwards\" (line 7)'" sh
+                 $<TARGET_FILE:mlf>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(dpm_check_unknown_contact_family_exits_2 ktgf_check_lees_edwards_with_walls_exits_2
+                     PROPERTIES LABELS unit TIMEOUT 60)
+# Every case of cases/ passes `mlf check` (the strict schema and the cross-key checks).
+file(GLOB case_files RELATIVE ${PROJECT_SOURCE_DIR}/cases ${PROJECT_SOURCE_DIR}/cases/*.toml)
+foreach(case_file ${case_files})
+  get_filename_component(stem ${case_file} NAME_WE)
+  mlf_add_cli_test(case_check_${stem} COMMAND check cases/${case_file} LABELS unit)
+endforeach()
