@@ -70,6 +70,7 @@ void DemSystem::rebuild_list() {
         wrap_into_box(domain_, offset_, p_, counters_.wrap_impulse_x);
     }
     list_.rebuild(p_, wall_history_, offset_);
+    clear_far_walls();
     ++counters_.rebuilds;
 }
 
@@ -279,13 +280,13 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
         for (std::uint32_t e = off[a]; e < off[a + 1]; ++e) {
             const std::uint32_t b = nb[e];
             double rx = p.x[b] - xa, ry = p.y[b] - ya, rz = p.z[b] - za;
-            double dvx = 0.0;  // x velocity of b's image relative to b
+            double vbx = p.vx[b], pvbx = pv[0][b];  // x velocity of b's image (half step, predicted)
             if constexpr (Images) {
                 const ImageShift s = shifts[e];
                 rx += s.x * L0 + s.z * image_dx;
                 ry += s.y * L1;
                 rz += s.z * L2;
-                dvx = s.z * jump;
+                vbx += s.z * jump, pvbx += s.z * jump;
             }
             const double sum = ra + p.radius[b];
             const double r2 = rx * rx + ry * ry + rz * rz;
@@ -305,10 +306,10 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
             const double rb = p.radius[b];
             // (r_a ω_a + r_b ω_b) × n
             const double ox = ra * wxa + rb * p.wx[b], oy = ra * wya + rb * p.wy[b], oz = ra * wza + rb * p.wz[b];
-            const double vh[3] = {vxa - (p.vx[b] + dvx) + (oy * nz - oz * ny), vya - p.vy[b] + (oz * nx - ox * nz),
+            const double vh[3] = {vxa - vbx + (oy * nz - oz * ny), vya - p.vy[b] + (oz * nx - ox * nz),
                                   vza - p.vz[b] + (ox * ny - oy * nx)};
             const double qx = ra * pwxa + rb * pv[3][b], qy = ra * pwya + rb * pv[4][b], qz = ra * pwza + rb * pv[5][b];
-            const double vp[3] = {pvxa - (pv[0][b] + dvx) + (qy * nz - qz * ny), pvya - pv[1][b] + (qz * nx - qx * nz),
+            const double vp[3] = {pvxa - pvbx + (qy * nz - qz * ny), pvya - pv[1][b] + (qz * nx - qx * nz),
                                   pvza - pv[2][b] + (qx * ny - qy * nx)};
             const double wa[3] = {wxa, wya, wza}, wb[3] = {p.wx[b], p.wy[b], p.wz[b]};
             double F[3], M[3];
@@ -329,7 +330,7 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
                 const double r[3] = {rx, ry, rz};
                 for (int i = 0; i < 3; ++i)
                     for (int j = 0; j < 3; ++j) obs.w[3 * i + j] -= r[i] * F[j];
-                const double px = rx - dt * (p.vx[b] + dvx - vxa), py = ry - dt * (p.vy[b] - vya),
+                const double px = rx - dt * (vbx - vxa), py = ry - dt * (p.vy[b] - vya),
                              pz = rz - dt * (p.vz[b] - vza);
                 if (px * px + py * py + pz * pz >= sum * sum) ++obs.begun;
             }
@@ -340,6 +341,10 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
     max_overlap = mo;
 }
 
+// Walls: a particle's wall histories are only touched near the wall (gap < r + skin); farther
+// away they are already zero, because a separating contact is zeroed at its first step with
+// gap ≥ r, unless the particle moved more than the skin in that step — which forces a list rebuild,
+// and the rebuild zeroes every history of a wall the particle does not touch (clear_far_walls).
 template <class Model, class Obs>
 void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
     using N = typename Model::Normal;
@@ -350,18 +355,22 @@ void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
     const std::size_t n = p.size();
     const double dt = dt_;
     const auto lo = domain_.lo, hi = domain_.hi;
-    const int* walls = walls_.data();
-    const int nw = static_cast<int>(walls_.size());
+    const bool wall_axis[3] = {domain_.walls(0), domain_.walls(1), domain_.walls(2)};
+    const double near = list_.skin();
+    const double* pv[6] = {pred_[0].data(), pred_[1].data(), pred_[2].data(),
+                           pred_[3].data(), pred_[4].data(), pred_[5].data()};
+    double* wh = wall_history_.data();
     double mo = 0.0;
-    auto particle = [&](std::size_t i, double& m, Obs& o) {
+    auto particle = [&](std::size_t i, double& m, Obs& o) __attribute__((always_inline)) {
         const double pos[3] = {p.x[i], p.y[i], p.z[i]};
         const double r = p.radius[i];
-        const ContactCoefficients& c = contacts_.wall(p.species[i]);
-        for (int k = 0; k < nw; ++k) {
-            const int w = walls[k];
+        for (int w = 0; w < 6; ++w) {
             const int axis = w / 2;
+            if (!wall_axis[axis]) continue;
             const double gap = (w % 2 == 0) ? pos[axis] - lo[axis] : hi[axis] - pos[axis];
-            double* h = &wall_history_[18 * i + 3 * w];
+            if (gap >= r + near) continue;
+            double* h = wh + 18 * i + 3 * w;
+            const ContactCoefficients& c = contacts_.wall(p.species[i]);
             if (gap >= r) {
                 if constexpr (history) {
                     if constexpr (Obs::active) o.tangential += T::energy(N::tangential_stiffness(c, 0.0), h);
@@ -376,9 +385,9 @@ void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
             const double ox = r * p.wx[i], oy = r * p.wy[i], oz = r * p.wz[i];
             const double vh[3] = {p.vx[i] + (oy * nv[2] - oz * nv[1]), p.vy[i] + (oz * nv[0] - ox * nv[2]),
                                   p.vz[i] + (ox * nv[1] - oy * nv[0])};
-            const double qx = r * pred_[3][i], qy = r * pred_[4][i], qz = r * pred_[5][i];
-            const double vp[3] = {pred_[0][i] + (qy * nv[2] - qz * nv[1]), pred_[1][i] + (qz * nv[0] - qx * nv[2]),
-                                  pred_[2][i] + (qx * nv[1] - qy * nv[0])};
+            const double qx = r * pv[3][i], qy = r * pv[4][i], qz = r * pv[5][i];
+            const double vp[3] = {pv[0][i] + (qy * nv[2] - qz * nv[1]), pv[1][i] + (qz * nv[0] - qx * nv[2]),
+                                  pv[2][i] + (qx * nv[1] - qy * nv[0])};
             const double wa[3] = {p.wx[i], p.wy[i], p.wz[i]}, wb[3] = {0.0, 0.0, 0.0};
             double F[3], M[3];
             contact<Model>(c, delta, nv[0], nv[1], nv[2], vh, vp, wa, wb, p.inv_inertia[i], 0.0, dt, h, F, M, o);
@@ -403,6 +412,19 @@ void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
         }
     }
     max_overlap = std::max(max_overlap, mo);
+}
+
+void DemSystem::clear_far_walls() {
+    const Particles& p = p_;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+        for (int w = 0; w < 6; ++w) {
+            const int axis = w / 2;
+            if (!domain_.walls(axis)) continue;
+            const double gap = (w % 2 == 0) ? pos[axis] - domain_.lo[axis] : domain_.hi[axis] - pos[axis];
+            if (gap >= p.radius[i]) std::fill_n(&wall_history_[18 * i + 3 * w], 3, 0.0);
+        }
+    }
 }
 
 template <class Model>

@@ -103,6 +103,7 @@ public:
 private:
     void configure_list();
     void rebuild_list();
+    void clear_far_walls();
     void compute_forces();
     template <class Model, class Obs>
     void forces();
