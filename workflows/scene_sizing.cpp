@@ -13,6 +13,7 @@
 #include "workflows/stage_cache.hpp"
 #ifdef MLF_HAVE_DPM
 #include "dpm/dpm_scene.hpp"
+#include "dpm/granular_campaign.hpp"
 #endif
 
 namespace mlf {
@@ -212,6 +213,11 @@ void ktgf_from_dpm(Case& c, Manifest& m) {
     take("k_n", contact.real("k_n"));
     take("e_n", contact.real("e_n"));
     take("contact_end", contact.string("contact_end"));
+    // The full contact model, so the scenes are frictional (rolling-resistant, Hertzian) when the DPM is.
+    for (const char* key : {"normal", "tangential", "rolling", "cohesion"}) take(key, contact.string(key));
+    for (const char* key : {"friction", "k_t_ratio", "eta_t_ratio", "rolling_friction", "youngs_modulus",
+                            "poisson_ratio", "impact_speed"})
+        take(key, contact.real(key));
     m.add_choice("ktgf.material", "the [dpm] particles",
                  fmt::format("the closures are fitted for the material the DPM simulates: from [dpm] the granular scenes "
                              "take {} (keys set in [ktgf] are kept)",
@@ -237,6 +243,16 @@ void check_scene_inputs(const Case& c) {
         throw InputError(fmt::format("{}: [lbm] needs phi (the solid fractions of the campaign), or a [dpm] table in a "
                                      "[workflow] case from whose scene the pipeline derives them",
                                      c.file.string()));
+#ifdef MLF_HAVE_DPM
+    // The [ktgf] cross-key checks (the shear scenes' domain) before any stage runs.
+    if (c.root.has_table("ktgf")) {
+        try {
+            dpm::granular_campaign_settings(c.root.table("ktgf"));
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: {}", c.file.string(), e.what()));
+        }
+    }
+#endif
 }
 
 void check_visited_range(const Case& c, const std::filesystem::path& dpm_manifest, Manifest& m) {
