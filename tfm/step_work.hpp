@@ -55,6 +55,9 @@ void copy_periodic(const grid::StaggeredGrid& g, const StepWork& w, std::vector<
 
 // Passes of a step (each in its own translation unit, each a readable unit on its own).
 void fill_padded(const TfmSettings& s, const TfmState& st, double t, StepWork& w);
+// Ghost values of one phase's padded velocities from the boundary conditions (walls, inlet, outlet,
+// periodic axes; Johnson–Jackson slip from the step's closures for the solids).
+void fill_velocity_ghosts(const TfmSettings& s, bool solids, const StepWork& w, Phase& ph);
 void compute_strain_rate(StepWork& w);
 void compute_closures(const TfmSettings& s, StepWork& w);
 void compute_drag(const TfmSettings& s, const DragLaw& law, StepWork& w);

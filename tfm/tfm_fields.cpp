@@ -40,6 +40,8 @@ double tangential_factor(const grid::FaceBoundary& f, bool solids, SolidsWall sw
     return f.kind == BoundaryKind::FreeSlipWall ? 1.0 : -1.0;
 }
 
+}  // namespace
+
 void fill_velocity_ghosts(const TfmSettings& s, bool solids, const StepWork& w, Phase& ph) {
     const int nx = w.nx, nz = w.nz;
     const auto& bc = s.bc;
@@ -115,7 +117,6 @@ void fill_velocity_ghosts(const TfmSettings& s, bool solids, const StepWork& w, 
         W(i, nz + 2) = outlet ? W(i, nz) : -W(i, std::max(nz - 2, 0));
     }
 }
-}  // namespace
 
 void StepWork::resize(const grid::StaggeredGrid& g) {
     nx = g.n(0);

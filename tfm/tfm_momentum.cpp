@@ -4,11 +4,25 @@
 //   [M_g+D_g+β   −β       ] [u_g]   [r_g]   [ε_g]
 //   [−β          M_s+D_s+β] [u_s] = [r_s] − [ε_s] ∂p/∂n,    M_k = ε*_kρ_k/Δt,
 // giving u_k = a_k − b_k ∂p/∂n for the pressure equation (ε* the control volume's new fraction,
-// convection()). D_k is the part of the viscous operator's diagonal beyond the explicit limit ½M:
-// taking that part implicitly keeps the viscous update stable for any Δt, so the dilute-limit
-// μ_s/(ε_sρ_s) → ∞ does not force Δt → 0, while flows within the limit stay conservative.
+// convection()). For the gas, D_g is the part of the viscous operator's diagonal beyond the
+// explicit limit ½M, taken point-implicitly (the gas viscosity rarely reaches it).
+//
+// The solids viscous force is sub-cycled (solids_viscous_force): n explicit sub-steps of Δt/n of
+// ε_sρ_s ∂u/∂t = ∇·τ_s alone, n chosen so that every face stays within the explicit limit ½M of
+// its sub-step (up to viscous_substeps_max), and the force passed to the face solve is
+// ε_sρ_s(u^(n) − u^n)/Δt, a sum of divergences that cancels over the domain (D_s = 0). The
+// frictional viscosity of packed zones (Schaeffer's μ_f, capped at 100 Pa s as in MFiX) is far
+// beyond the explicit limit at the flow's time step (D/½M ≈ 6 on 1 cm cells at Δt = 1e-3 s). With
+// that excess point-implicit instead, D_i(u^{n+1} − u^n) resists every acceleration of a packed
+// plug, even a rigid one that has no stress, and does not cancel over the domain: the time-mean
+// ΔP/W of the slugging column test rose from 0.997 at Δt ≈ 1e-4 s to 1.048 at 5e-4 s and 1.087
+// at 1e-3 s; sub-cycled, 0.996, 1.000 and 1.000. Explicit sub-cycling of a stiff diffusive term
+// within an operator split is standard (LeVeque, Finite Volume Methods for Hyperbolic Problems,
+// 2002, §17.5–17.7). Faces that would need more sub-steps than the cap (nearly empty faces next to
+// a packed corner) keep a point-implicit excess inside each sub-step, which keeps them stable.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/grid/tvd.hpp"
 #include "tfm/step_work.hpp"
@@ -170,16 +184,85 @@ double correction_coefficient(double eps, double beta, double rho_g, double rho_
 }
 }  // namespace
 
+namespace {
+// The solids viscous force per face (x faces into fx_force, z faces into fz_force, indexed by the
+// grid's face index), sub-cycled as described at the top of this file.
+void solids_viscous_force(const TfmSettings& s, double dt, StepWork& w, std::vector<double>& fx_force,
+                          std::vector<double>& fz_force) {
+    const auto& g = s.grid;
+    const double rho = s.phases.rho_s;
+    const int kz_end = w.nz - 1;  // the outlet face holds the solids at rest (solve_face)
+    fx_force.assign(g.face_count(0), 0.0);
+    fz_force.assign(g.face_count(2), 0.0);
+    auto inertia = [&](double eps_f) { return std::max(eps_f, kEpsFloor) * rho; };  // ε_sρ_s of a face
+    // Sub-steps: the largest D·Δt/(½ε_sρ_s) over the faces, capped.
+    double ratio = 0.0;
+    {
+        const Stress st{w.solids.ux, w.solids.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
+        double d = 0.0;
+        for (int k = 0; k < w.nz; ++k)
+            for (int i = w.x0(); i < w.nx; ++i) {
+                st.div_x(i, k, d);
+                ratio = std::max(ratio, d * dt / (kExplicitViscousShare * inertia(w.fx.eps_f[g.face(0, i, 0, k)])));
+            }
+        for (int k = w.z0(); k <= kz_end; ++k)
+            for (int i = 0; i < w.nx; ++i) {
+                st.div_z(i, k, d);
+                ratio = std::max(ratio, d * dt / (kExplicitViscousShare * inertia(w.fz.eps_f[g.face(2, i, 0, k)])));
+            }
+    }
+    const int n = std::clamp(static_cast<int>(std::ceil(ratio - 1e-12)), 1, std::max(1, s.numerics.viscous_substeps_max));
+    const double h = dt / n;
+    Phase sub = w.solids;  // velocities (with ghosts) of the sub-cycle
+    std::vector<double> ux(g.face_count(0), 0.0), uz(g.face_count(2), 0.0);
+    for (int j = 0; j < n; ++j) {
+        const Stress st{sub.ux, sub.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
+        double d = 0.0;
+        for (int k = 0; k < w.nz; ++k)
+            for (int i = w.x0(); i < w.nx; ++i) {
+                const std::size_t fi = g.face(0, i, 0, k);
+                const double m = inertia(w.fx.eps_f[fi]) / h;
+                const double f = st.div_x(i, k, d);
+                ux[fi] = sub.ux(i, k) + f / (m + std::max(0.0, d - kExplicitViscousShare * m));
+            }
+        for (int k = w.z0(); k <= kz_end; ++k)
+            for (int i = 0; i < w.nx; ++i) {
+                const std::size_t fi = g.face(2, i, 0, k);
+                const double m = inertia(w.fz.eps_f[fi]) / h;
+                const double f = st.div_z(i, k, d);
+                uz[fi] = sub.uz(i, k) + f / (m + std::max(0.0, d - kExplicitViscousShare * m));
+            }
+        copy_periodic(g, w, &ux, &uz);
+        for (int k = 0; k < w.nz; ++k)
+            for (int i = w.x0(); i <= (w.px ? w.nx : w.nx - 1); ++i) sub.ux(i, k) = ux[g.face(0, i, 0, k)];
+        for (int k = w.z0(); k <= (w.pz ? w.nz : kz_end); ++k)
+            for (int i = 0; i < w.nx; ++i) sub.uz(i, k) = uz[g.face(2, i, 0, k)];
+        fill_velocity_ghosts(s, true, w, sub);
+    }
+    for (int k = 0; k < w.nz; ++k)
+        for (int i = w.x0(); i < w.nx; ++i) {
+            const std::size_t fi = g.face(0, i, 0, k);
+            fx_force[fi] = inertia(w.fx.eps_f[fi]) * (sub.ux(i, k) - w.solids.ux(i, k)) / dt;
+        }
+    for (int k = w.z0(); k <= kz_end; ++k)
+        for (int i = 0; i < w.nx; ++i) {
+            const std::size_t fi = g.face(2, i, 0, k);
+            fz_force[fi] = inertia(w.fz.eps_f[fi]) * (sub.uz(i, k) - w.solids.uz(i, k)) / dt;
+        }
+}
+}  // namespace
+
 void momentum_predictor(const TfmSettings& s, double dt, StepWork& w) {
     const auto& g = s.grid;
     const auto& ph = s.phases;
     const auto lim = s.numerics.convection;
     const Phase &G = w.gas, &S = w.solids;
     const Stress sg{G.ux, G.uz, w.mu_gas, w.mu_gas, w.dx, w.dz, false};
-    const Stress ss{S.ux, S.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
     const bool implicit = s.numerics.implicit_drag;
     phase_fluxes(w, false, w.gas);
     phase_fluxes(w, true, w.solids);
+    std::vector<double> visc_x, visc_z;
+    solids_viscous_force(s, dt, w, visc_x, visc_z);
     for (int k = 0; k < w.nz; ++k)
         for (int i = w.x0(); i < w.nx; ++i) {
             const std::size_t fi = g.face(0, i, 0, k);
@@ -193,7 +276,7 @@ void momentum_predictor(const TfmSettings& s, double dt, StepWork& w) {
                 (p == &G ? in.conv_g : in.conv_s) = c;
             }
             in.visc_g = sg.div_x(i, k, in.diag_g);
-            in.visc_s = ss.div_x(i, k, in.diag_s);
+            in.visc_s = visc_x[fi];  // sub-cycled: nothing implicit left (diag_s = 0)
             solve_face(in, implicit, false, w.fx, fi);
 
             w.fx.A_s[fi] = correction_coefficient(in.eps, in.beta, ph.rho_g, ph.rho_s, dt);
@@ -213,7 +296,7 @@ void momentum_predictor(const TfmSettings& s, double dt, StepWork& w) {
                 (p == &G ? in.conv_g : in.conv_s) = c;
             }
             in.visc_g = sg.div_z(i, k, in.diag_g);
-            in.visc_s = ss.div_z(i, k, in.diag_s);
+            in.visc_s = visc_z[fi];
             solve_face(in, implicit, top, w.fz, fi);
 
             w.fz.A_s[fi] = correction_coefficient(in.eps, in.beta, ph.rho_g, ph.rho_s, dt);

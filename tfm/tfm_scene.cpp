@@ -149,7 +149,7 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
     auto record = [&] {
         const auto b = find_bubbles(g, solver.state().eps_s);
         const Bubble big = b.empty() ? Bubble{} : b.front();
-        const double dp = 1.5 * solver.row_pressure(0) - 0.5 * solver.row_pressure(1) - sc.settings.bc.face(2, 1).pressure;
+        const double dp = solver.pressure_drop();
         series += fmt::format("{:.6g},{:.4g},{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.6g},{:.8g}\n", solver.state().time,
                               solver.stats().last_dt, solver.stats().steps, solver.stats().rejected, b.size(), big.diameter,
                               big.x, big.z, big.z_top, big.width, big.height, dp, solver.solids_mass());
@@ -174,7 +174,12 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
     write_file_atomic(out / "series.csv", series);
     m.add_file(std::filesystem::relative(out / "series.csv", m.run_dir()).string(), "tfm time series (bubble, pressure drop, mass)");
     if (fields) m.add_file(std::filesystem::relative(fields->xmf_path(), m.run_dir()).string(), "tfm fields (XDMF)");
+    nlohmann::json limited_by = nlohmann::json::object();
+    for (std::size_t l = 0; l < kDtLimitCount; ++l)
+        if (solver.stats().limited_by[l] > 0) limited_by[to_string(static_cast<DtLimit>(l))] = solver.stats().limited_by[l];
     m.set_derived("tfm", {{"steps", r.steps}, {"rejected", r.rejected}, {"wall_s", r.wall_seconds},
+                          {"dt_min_s", solver.stats().min_dt}, {"dt_mean_s", r.steps > 0 ? sc.end_time / r.steps : 0.0},
+                          {"dt_limited_by", limited_by},
                           {"cell_steps_per_s", r.cell_steps_per_s}, {"bubble_diameter_m", r.bubble_diameter},
                           {"bubble_z_m", r.bubble_z}, {"rise_velocity_m_s", r.rise_velocity},
                           {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}});

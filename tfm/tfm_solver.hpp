@@ -8,7 +8,15 @@
 //   5. granular energy (PDE with implicit sinks, or algebraic)                 tfm_theta.cpp
 // and a step that produces non-finite values, ε_s outside [0, eps_s_limit], a negative Θ or a
 // non-converged linear solve is rejected and retried with half the step; below dt_min (or with a
-// fixed dt) the solver throws SolverError saying what to change (exit status 3).
+// fixed dt, or when the Courant limit itself falls below dt_min) the solver throws SolverError
+// saying what failed where and what to change (exit status 3).
+//
+// Step control (tfm_solver.cpp): the step is the smallest of dt_max, 1.2× the previous step, the
+// Courant limit cfl·h/|u| of both phases and the Θ-change limit (theta_change_dt: a mixed
+// relative/absolute tolerance on ε_sΘ, weighted by the kinetic share of the solids pressure);
+// advance_to lands on output and jet switching times in equal steps, and the inflow of a step is
+// taken at its mid-time, so a jet injects exactly its volume and no sample falls on a sliver step.
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,11 +32,33 @@ namespace detail {
 struct StepWork;
 }
 
+// What set the size of an accepted step.
+enum class DtLimit {
+    MaxStep,        // dt_max
+    Growth,         // at most 20 % above the previous step
+    CourantGas,     // cfl · h/|u_g| on some face
+    CourantSolids,  // cfl · h/|u_s| on some face
+    ThetaChange,    // the relative Θ change of the previous step (max_theta_change)
+    Landing,        // shortened to land on an output or inflow-switching time
+    Rejection,      // halved after a rejected attempt
+    Fixed,          // fixed dt
+};
+inline constexpr std::size_t kDtLimitCount = 8;
+const char* to_string(DtLimit limit);  // "max_step", "growth", "courant_gas", ...
+
 struct StepStats {
     long steps = 0;
     long rejected = 0;
     double last_dt = 0.0;
+    double min_dt = 0.0;          // smallest accepted step so far
     std::string last_rejection;  // why the last rejected step failed
+    std::array<long, kDtLimitCount> limited_by{};  // accepted steps per DtLimit
+};
+
+// Why an attempted step failed (empty `what`: it did not) and what to change if no smaller step helps.
+struct StepFailure {
+    std::string what;
+    std::string advice;
 };
 
 class TfmSolver {
@@ -43,7 +73,8 @@ public:
 
     // One accepted step (with rejections inside); returns the dt taken.
     double step();
-    // Steps until time t_end (the last step is shortened to land on it); calls `after_step` after
+    // Steps until time t_end, landing on it and on every jet switching time before it (the
+    // remaining interval is split into equal steps, never a sliver); calls `after_step` after
     // every accepted step.
     void advance_to(double t_end, const std::function<void(const TfmSolver&)>& after_step = {});
 
@@ -54,6 +85,9 @@ public:
     // Diagnostics.
     double solids_mass() const;  // Σ ε_s ρ_s V [kg]
     double gas_mass() const;     // Σ ε_g ρ_g V [kg]
+    // Pressure drop over the column as the DPM reports it: the inlet-face pressure (linear
+    // extrapolation of the two bottom rows) minus the outlet pressure minus the gas head ρ_g g H [Pa].
+    double pressure_drop() const;
     // Mean gas pressure over the cell row k [Pa].
     double row_pressure(int k) const;
     // Total solids pressure p_s + p_f per cell of the current state [Pa].
@@ -61,9 +95,16 @@ public:
 
 private:
     // Attempts a step of size dt from state_ into `next`; returns "" or the reason it failed.
-    std::string try_step(double dt, TfmState& next);
-    std::string check(const TfmState& next) const;
-    double stable_dt(const TfmState& st) const;
+    StepFailure try_step(double dt, TfmState& next);
+    StepFailure check(const TfmState& next) const;
+    struct StableStep {
+        double dt;
+        DtLimit limit;
+    };
+    StableStep stable_dt(const TfmState& st) const;  // Courant limit of both phases (or dt_max)
+    double theta_change_dt(const TfmState& next, double dt) const;
+    double step_within(double cap);  // one accepted step no longer than cap
+    std::vector<double> inflow_events() const;  // jet start and end times, sorted
 
     TfmSettings settings_;
     DragLaw drag_;
@@ -71,6 +112,7 @@ private:
     std::unique_ptr<detail::StepWork> work_;
     grid::PressureSolver pressure_;
     double dt_;
+    DtLimit dt_limit_ = DtLimit::Growth;  // what set dt_
     StepStats stats_;
 };
 

@@ -11,3 +11,5 @@ add_test(NAME tfm_run_overpacking_exits_3
                  $<TARGET_FILE:mlf> ${CMAKE_CURRENT_BINARY_DIR}/overpacking_run
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tfm_run_overpacking_exits_3 PROPERTIES LABELS unit TIMEOUT 60)
+# The scenes where the step controller used to collapse and the pressure drop turned negative.
+mlf_add_test(test_tfm_robustness SOURCES test_tfm_robustness.cpp DEPENDS mlf::tfm LABELS validation TIMEOUT 120)

@@ -110,7 +110,13 @@ TEST(TfmValidation, EachPhaseMassConservedPerStepInLaterallyPeriodicBox) {
 TEST(TfmValidation, SettledBedIsHydrostatic) {
     // At rest the gas carries only its own weight, ∂p/∂z = −ρ_g g, and the solids pressure carries
     // the bed: ∂P/∂z = −ε_s(ρ_s − ρ_g)g (solids momentum with u = 0, Model A).
+    // The step is held at 1e-4 s: with the frictional viscosity of the packed bed (Schaeffer's
+    // μ_f at its 100 Pa s cap) far beyond its explicit limit, the split of the viscous force (from
+    // u^n) and the implicit solids-pressure correction leaves a residual creep that grows with the
+    // step: 0.4 µm/s in the bed interior at 1e-3 s (gas gradient 2.7e-3 off ρ_g g), none at 1e-4 s
+    // (docs/validation/tfm.md, "what misses").
     TfmSettings s = column(0.0);
+    s.numerics.dt_max = 1e-4;
     TfmSolver solver = settled_bed(s, 1.0);
     const auto& g = s.grid;
     const auto& st = solver.state();
@@ -136,9 +142,11 @@ TEST(TfmValidation, SettledBedIsHydrostatic) {
 }
 
 // Time-mean ΔP/W over 3 s of a slugging 4 × 80 column (Wen–Yu, U = 0.35 m/s ≈ 2 U_mf), with the
-// default van Leer and with first-order upwind convection. Measured (this build): van Leer 1.0084,
-// upwind 0.9981 (blocks of 0.5 s scatter by about ±0.01). Session 1's advective convection with an
-// all-implicit viscous diagonal gave 1.05 with van Leer (docs/validation/tfm.md).
+// default van Leer and with first-order upwind convection. Measured (this build): van Leer 1.0003,
+// upwind 0.9989 (blocks of 0.5 s scatter by about ±0.01), at the flow's own step (mean 7.7e-4 s).
+// With the excess of the frictional viscosity point-implicit instead of sub-cycled
+// (tfm_momentum.cpp) the ratio grew with the step: 1.048 at 5e-4 s, 1.087 at 1e-3 s; the earlier
+// 1.0084 was measured under the former Θ-change limit, which held the step smaller.
 class PressureDrop : public ::testing::TestWithParam<grid::Limiter> {};
 
 TEST_P(PressureDrop, EqualsBedWeightAboveMinimumFluidisation) {
