@@ -7,19 +7,20 @@
 // convection()). For the gas, D_g is the part of the viscous operator's diagonal beyond the
 // explicit limit ½M, taken point-implicitly (the gas viscosity rarely reaches it).
 //
-// The solids viscous force is sub-cycled (solids_viscous_force): n explicit sub-steps of Δt/n of
-// ε_sρ_s ∂u/∂t = ∇·τ_s alone, n chosen so that every face stays within the explicit limit ½M of
-// its sub-step (up to viscous_substeps_max), and the force passed to the face solve is
-// ε_sρ_s(u^(n) − u^n)/Δt, a sum of divergences that cancels over the domain (D_s = 0). The
-// frictional viscosity of packed zones (Schaeffer's μ_f, capped at 100 Pa s as in MFiX) is far
-// beyond the explicit limit at the flow's time step (D/½M ≈ 6 on 1 cm cells at Δt = 1e-3 s). With
-// that excess point-implicit instead, D_i(u^{n+1} − u^n) resists every acceleration of a packed
-// plug, even a rigid one that has no stress, and does not cancel over the domain: the time-mean
-// ΔP/W of the slugging column test rose from 0.997 at Δt ≈ 1e-4 s to 1.048 at 5e-4 s and 1.087
-// at 1e-3 s; sub-cycled, 0.996, 1.000 and 1.000. Explicit sub-cycling of a stiff diffusive term
-// within an operator split is standard (LeVeque, Finite Volume Methods for Hyperbolic Problems,
-// 2002, §17.5–17.7). Faces that would need more sub-steps than the cap (nearly empty faces next to
-// a packed corner) keep a point-implicit excess inside each sub-step, which keeps them stable.
+// The solids viscous force is integrated on its own over the step (solids_viscous_force):
+// ε_sρ_s ∂u/∂t = ∇·τ_s from u^n by s stages of the first-order Runge–Kutta–Legendre method RKL1
+// (Meyer, Balsara & Aslam, MNRAS 422:2102, 2012), stable up to (s² + s)/2 times the explicit
+// limit, so s ≈ √(2r) stages for a stiffness r = DΔt/(½ε_sρ_s) instead of r sub-steps; the force
+// passed to the face solve is ε_sρ_s(Y_s − u^n)/Δt. Every stage adds divergences of stresses with
+// coefficients that sum to one, so the force cancels over the domain (D_s = 0 in the face solve).
+// The frictional viscosity of packed zones (Schaeffer's μ_f, capped at 100 Pa s as in MFiX) is far
+// beyond the explicit limit at the flow's step (r ≈ 6 on 1 cm cells at Δt = 1e-3 s, ≈ 25 on 5 mm
+// cells). With that excess point-implicit instead, D_i(u^{n+1} − u^n) resists every acceleration
+// of a packed plug, even a rigid one that has no stress, and does not cancel over the domain: the
+// time-mean ΔP/W of the slugging column test rose from 0.997 at Δt ≈ 1e-4 s to 1.048 at 5e-4 s and
+// 1.087 at 1e-3 s; with RKL1, 1.0004 at the flow's own step. Faces stiffer than the stage cap
+// (viscous_stages_max: nearly empty faces next to a packed corner) have their rate scaled to the
+// stable limit, the one part that is not conservative.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -186,68 +187,81 @@ double correction_coefficient(double eps, double beta, double rho_g, double rho_
 
 namespace {
 // The solids viscous force per face (x faces into fx_force, z faces into fz_force, indexed by the
-// grid's face index), sub-cycled as described at the top of this file.
+// grid's face index), by s stages of RKL1 as described at the top of this file.
 void solids_viscous_force(const TfmSettings& s, double dt, StepWork& w, std::vector<double>& fx_force,
                           std::vector<double>& fz_force) {
     const auto& g = s.grid;
     const double rho = s.phases.rho_s;
     const int kz_end = w.nz - 1;  // the outlet face holds the solids at rest (solve_face)
-    fx_force.assign(g.face_count(0), 0.0);
-    fz_force.assign(g.face_count(2), 0.0);
+    const std::size_t nfx = g.face_count(0), nfz = g.face_count(2);
     auto inertia = [&](double eps_f) { return std::max(eps_f, kEpsFloor) * rho; };  // ε_sρ_s of a face
-    // Sub-steps: the largest D·Δt/(½ε_sρ_s) over the faces, capped.
-    double ratio = 0.0;
+    // Stiffness per face, r = D·Δt/(½ε_sρ_s) (the explicit Euler step is monotone for r ≤ 1).
+    std::vector<double> rx(nfx, 0.0), rz(nfz, 0.0);
+    double r_max = 0.0;
     {
         const Stress st{w.solids.ux, w.solids.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
         double d = 0.0;
         for (int k = 0; k < w.nz; ++k)
             for (int i = w.x0(); i < w.nx; ++i) {
-                st.div_x(i, k, d);
-                ratio = std::max(ratio, d * dt / (kExplicitViscousShare * inertia(w.fx.eps_f[g.face(0, i, 0, k)])));
-            }
-        for (int k = w.z0(); k <= kz_end; ++k)
-            for (int i = 0; i < w.nx; ++i) {
-                st.div_z(i, k, d);
-                ratio = std::max(ratio, d * dt / (kExplicitViscousShare * inertia(w.fz.eps_f[g.face(2, i, 0, k)])));
-            }
-    }
-    const int n = std::clamp(static_cast<int>(std::ceil(ratio - 1e-12)), 1, std::max(1, s.numerics.viscous_substeps_max));
-    const double h = dt / n;
-    Phase sub = w.solids;  // velocities (with ghosts) of the sub-cycle
-    std::vector<double> ux(g.face_count(0), 0.0), uz(g.face_count(2), 0.0);
-    for (int j = 0; j < n; ++j) {
-        const Stress st{sub.ux, sub.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
-        double d = 0.0;
-        for (int k = 0; k < w.nz; ++k)
-            for (int i = w.x0(); i < w.nx; ++i) {
                 const std::size_t fi = g.face(0, i, 0, k);
-                const double m = inertia(w.fx.eps_f[fi]) / h;
-                const double f = st.div_x(i, k, d);
-                ux[fi] = sub.ux(i, k) + f / (m + std::max(0.0, d - kExplicitViscousShare * m));
+                st.div_x(i, k, d);
+                rx[fi] = d * dt / (kExplicitViscousShare * inertia(w.fx.eps_f[fi]));
+                r_max = std::max(r_max, rx[fi]);
             }
         for (int k = w.z0(); k <= kz_end; ++k)
             for (int i = 0; i < w.nx; ++i) {
                 const std::size_t fi = g.face(2, i, 0, k);
-                const double m = inertia(w.fz.eps_f[fi]) / h;
-                const double f = st.div_z(i, k, d);
-                uz[fi] = sub.uz(i, k) + f / (m + std::max(0.0, d - kExplicitViscousShare * m));
+                st.div_z(i, k, d);
+                rz[fi] = d * dt / (kExplicitViscousShare * inertia(w.fz.eps_f[fi]));
+                r_max = std::max(r_max, rz[fi]);
             }
-        copy_periodic(g, w, &ux, &uz);
-        for (int k = 0; k < w.nz; ++k)
-            for (int i = w.x0(); i <= (w.px ? w.nx : w.nx - 1); ++i) sub.ux(i, k) = ux[g.face(0, i, 0, k)];
-        for (int k = w.z0(); k <= (w.pz ? w.nz : kz_end); ++k)
-            for (int i = 0; i < w.nx; ++i) sub.uz(i, k) = uz[g.face(2, i, 0, k)];
-        fill_velocity_ghosts(s, true, w, sub);
     }
+    // RKL1 with s stages is stable up to r = (s² + s)/2 (Meyer, Balsara & Aslam 2012, with the
+    // factor-2 margin of the explicit share); faces beyond the stage cap are slowed to that limit.
+    int stages = 1;
+    const int cap = std::max(1, s.numerics.viscous_stages_max);
+    while (stages < cap && 0.5 * (stages * stages + stages) < r_max) ++stages;
+    const double limit = 0.5 * (stages * stages + stages);
+    auto scale = [limit](double r) { return r > limit ? limit / r : 1.0; };
+    Phase prev = w.solids, cur = w.solids, next = w.solids;  // Y_{j−2}, Y_{j−1}, Y_j with ghosts
+    const double mu_tilde_1 = 2.0 / (stages * stages + stages);
+    for (int j = 1; j <= stages; ++j) {
+        const double mu = (2.0 * j - 1.0) / j, nu = (1.0 - j) / j, mu_t = mu * mu_tilde_1;
+        const Stress st{cur.ux, cur.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
+        double d = 0.0;
+        for (int k = 0; k < w.nz; ++k)
+            for (int i = w.x0(); i < w.nx; ++i) {
+                const std::size_t fi = g.face(0, i, 0, k);
+                const double rate = scale(rx[fi]) * st.div_x(i, k, d) / inertia(w.fx.eps_f[fi]);
+                next.ux(i, k) = j == 1 ? cur.ux(i, k) + mu_tilde_1 * dt * rate
+                                       : mu * cur.ux(i, k) + nu * prev.ux(i, k) + mu_t * dt * rate;
+            }
+        for (int k = w.z0(); k <= kz_end; ++k)
+            for (int i = 0; i < w.nx; ++i) {
+                const std::size_t fi = g.face(2, i, 0, k);
+                const double rate = scale(rz[fi]) * st.div_z(i, k, d) / inertia(w.fz.eps_f[fi]);
+                next.uz(i, k) = j == 1 ? cur.uz(i, k) + mu_tilde_1 * dt * rate
+                                       : mu * cur.uz(i, k) + nu * prev.uz(i, k) + mu_t * dt * rate;
+            }
+        if (w.px)
+            for (int k = 0; k < w.nz; ++k) next.ux(w.nx, k) = next.ux(0, k);
+        if (w.pz)
+            for (int i = 0; i < w.nx; ++i) next.uz(i, w.nz) = next.uz(i, 0);
+        fill_velocity_ghosts(s, true, w, next);
+        std::swap(prev, cur);
+        std::swap(cur, next);
+    }
+    fx_force.assign(nfx, 0.0);
+    fz_force.assign(nfz, 0.0);
     for (int k = 0; k < w.nz; ++k)
         for (int i = w.x0(); i < w.nx; ++i) {
             const std::size_t fi = g.face(0, i, 0, k);
-            fx_force[fi] = inertia(w.fx.eps_f[fi]) * (sub.ux(i, k) - w.solids.ux(i, k)) / dt;
+            fx_force[fi] = inertia(w.fx.eps_f[fi]) * (cur.ux(i, k) - w.solids.ux(i, k)) / dt;
         }
     for (int k = w.z0(); k <= kz_end; ++k)
         for (int i = 0; i < w.nx; ++i) {
             const std::size_t fi = g.face(2, i, 0, k);
-            fz_force[fi] = inertia(w.fz.eps_f[fi]) * (sub.uz(i, k) - w.solids.uz(i, k)) / dt;
+            fz_force[fi] = inertia(w.fz.eps_f[fi]) * (cur.uz(i, k) - w.solids.uz(i, k)) / dt;
         }
 }
 }  // namespace

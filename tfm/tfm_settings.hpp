@@ -41,7 +41,7 @@ struct Numerics {
     double theta_min = 1e-10;           // floor of Θ [m²/s²]
     double theta_initial = 1e-4;        // m²/s²
     double theta_max = 100.0;           // cap of Θ [m²/s²] (OpenFOAM kineticTheory clamps to [0, 100])
-    int viscous_substeps_max = 32;      // cap of the explicit sub-steps of the solids viscous force
+    int viscous_stages_max = 16;        // cap of the RKL1 stages of the solids viscous force (tfm_momentum.cpp)
     int solids_pressure_iterations = 30;    // max Newton passes of the implicit solids-pressure correction
     double solids_pressure_tolerance = 1e-9; // ε_s change of the last Newton pass that counts as converged
     double linear_tolerance = 1e-10;    // relative residual of the sparse solves

@@ -13,3 +13,4 @@ add_test(NAME tfm_run_overpacking_exits_3
 set_tests_properties(tfm_run_overpacking_exits_3 PROPERTIES LABELS unit TIMEOUT 60)
 # The scenes where the step controller used to collapse and the pressure drop turned negative.
 mlf_add_test(test_tfm_robustness SOURCES test_tfm_robustness.cpp DEPENDS mlf::tfm LABELS validation TIMEOUT 120)
+mlf_add_test(test_tfm_robustness_long SOURCES test_tfm_robustness_long.cpp DEPENDS mlf::tfm LABELS long TIMEOUT 1200)

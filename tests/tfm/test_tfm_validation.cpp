@@ -113,7 +113,8 @@ TEST(TfmValidation, SettledBedIsHydrostatic) {
     // The step is held at 1e-4 s: with the frictional viscosity of the packed bed (Schaeffer's
     // μ_f at its 100 Pa s cap) far beyond its explicit limit, the split of the viscous force (from
     // u^n) and the implicit solids-pressure correction leaves a residual creep that grows with the
-    // step: 0.4 µm/s in the bed interior at 1e-3 s (gas gradient 2.7e-3 off ρ_g g), none at 1e-4 s
+    // step: a fraction of a µm/s in the bed interior at 1e-3 s (gas gradient 1.8e-3 off ρ_g g), none
+    // at 1e-4 s (2e-8)
     // (docs/validation/tfm.md, "what misses").
     TfmSettings s = column(0.0);
     s.numerics.dt_max = 1e-4;
@@ -142,9 +143,9 @@ TEST(TfmValidation, SettledBedIsHydrostatic) {
 }
 
 // Time-mean ΔP/W over 3 s of a slugging 4 × 80 column (Wen–Yu, U = 0.35 m/s ≈ 2 U_mf), with the
-// default van Leer and with first-order upwind convection. Measured (this build): van Leer 1.0003,
-// upwind 0.9989 (blocks of 0.5 s scatter by about ±0.01), at the flow's own step (mean 7.7e-4 s).
-// With the excess of the frictional viscosity point-implicit instead of sub-cycled
+// default van Leer and with first-order upwind convection. Measured (this build): van Leer 1.0004,
+// upwind 1.0004 (blocks of 0.5 s scatter by about ±0.01), at the flow's own step (mean 7.7e-4 s).
+// With the excess of the frictional viscosity point-implicit instead of integrated by RKL1
 // (tfm_momentum.cpp) the ratio grew with the step: 1.048 at 5e-4 s, 1.087 at 1e-3 s; the earlier
 // 1.0084 was measured under the former Θ-change limit, which held the step smaller.
 class PressureDrop : public ::testing::TestWithParam<grid::Limiter> {};
