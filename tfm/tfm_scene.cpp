@@ -37,6 +37,7 @@ void add_tfm_schema(CaseSchema& schema) {
     t.key("convection", ValueType::String, "convection scheme").default_value(std::string("van_leer")).choices({"upwind", "van_leer", "superbee", "minmod"});
     t.key("cfl", ValueType::Real, "Courant number limit").default_value(0.3).min(0.0, false).max(1.0);
     t.key("dt_max", ValueType::Real, "largest time step").units("s").default_value(5e-4).min(0.0, false);
+    t.key("theta_change", ValueType::Real, "relative change of the granular energy per step that limits the next step (0: no such limit, Courant number and dt_max only)").default_value(0.1).min(0.0);
     t.key("implicit_drag", ValueType::Boolean, "coupled implicit drag (false: explicit)").default_value(true);
     t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.2).min(0.0, false);
     t.key("output_interval", ValueType::Real, "time between samples and field steps").units("s").default_value(0.01).min(0.0, false);
@@ -97,6 +98,7 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     s.numerics.dt_max = t.real("dt_max");
     s.numerics.dt_initial = std::min(s.numerics.dt_initial, s.numerics.dt_max);
     s.numerics.implicit_drag = t.boolean("implicit_drag");
+    s.numerics.max_theta_change = t.real("theta_change");
     sc.bed_height = t.real("bed_height");
     sc.eps_bed = t.real("eps_bed");
     sc.end_time = t.real("end_time");
