@@ -4,11 +4,26 @@
 //   [M_g+D_g+β   −β       ] [u_g]   [r_g]   [ε_g]
 //   [−β          M_s+D_s+β] [u_s] = [r_s] − [ε_s] ∂p/∂n,    M_k = ε*_kρ_k/Δt,
 // giving u_k = a_k − b_k ∂p/∂n for the pressure equation (ε* the control volume's new fraction,
-// convection()). D_k is the part of the viscous operator's diagonal beyond the explicit limit ½M:
-// taking that part implicitly keeps the viscous update stable for any Δt, so the dilute-limit
-// μ_s/(ε_sρ_s) → ∞ does not force Δt → 0, while flows within the limit stay conservative.
+// convection()). For the gas, D_g is the part of the viscous operator's diagonal beyond the
+// explicit limit ½M, taken point-implicitly (the gas viscosity rarely reaches it).
+//
+// The solids viscous force is integrated on its own over the step (solids_viscous_force):
+// ε_sρ_s ∂u/∂t = ∇·τ_s from u^n by s stages of the first-order Runge–Kutta–Legendre method RKL1
+// (Meyer, Balsara & Aslam, MNRAS 422:2102, 2012), stable up to (s² + s)/2 times the explicit
+// limit, so s ≈ √(2r) stages for a stiffness r = DΔt/(½ε_sρ_s) instead of r sub-steps; the force
+// passed to the face solve is ε_sρ_s(Y_s − u^n)/Δt. Every stage adds divergences of stresses with
+// coefficients that sum to one, so the force cancels over the domain (D_s = 0 in the face solve).
+// The frictional viscosity of packed zones (Schaeffer's μ_f, capped at 100 Pa s as in MFiX) is far
+// beyond the explicit limit at the flow's step (r ≈ 6 on 1 cm cells at Δt = 1e-3 s, ≈ 25 on 5 mm
+// cells). With that excess point-implicit instead, D_i(u^{n+1} − u^n) resists every acceleration
+// of a packed plug, even a rigid one that has no stress, and does not cancel over the domain: the
+// time-mean ΔP/W of the slugging column test rose from 0.997 at Δt ≈ 1e-4 s to 1.048 at 5e-4 s and
+// 1.087 at 1e-3 s; with RKL1, 1.0004 at the flow's own step. Faces stiffer than the stage cap
+// (viscous_stages_max: nearly empty faces next to a packed corner) have their rate scaled to the
+// stable limit, the one part that is not conservative.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/grid/tvd.hpp"
 #include "tfm/step_work.hpp"
@@ -170,16 +185,98 @@ double correction_coefficient(double eps, double beta, double rho_g, double rho_
 }
 }  // namespace
 
+namespace {
+// The solids viscous force per face (x faces into fx_force, z faces into fz_force, indexed by the
+// grid's face index), by s stages of RKL1 as described at the top of this file.
+void solids_viscous_force(const TfmSettings& s, double dt, StepWork& w, std::vector<double>& fx_force,
+                          std::vector<double>& fz_force) {
+    const auto& g = s.grid;
+    const double rho = s.phases.rho_s;
+    const int kz_end = w.nz - 1;  // the outlet face holds the solids at rest (solve_face)
+    const std::size_t nfx = g.face_count(0), nfz = g.face_count(2);
+    auto inertia = [&](double eps_f) { return std::max(eps_f, kEpsFloor) * rho; };  // ε_sρ_s of a face
+    // Stiffness per face, r = D·Δt/(½ε_sρ_s) (the explicit Euler step is monotone for r ≤ 1).
+    std::vector<double> rx(nfx, 0.0), rz(nfz, 0.0);
+    double r_max = 0.0;
+    {
+        const Stress st{w.solids.ux, w.solids.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
+        double d = 0.0;
+        for (int k = 0; k < w.nz; ++k)
+            for (int i = w.x0(); i < w.nx; ++i) {
+                const std::size_t fi = g.face(0, i, 0, k);
+                st.div_x(i, k, d);
+                rx[fi] = d * dt / (kExplicitViscousShare * inertia(w.fx.eps_f[fi]));
+                r_max = std::max(r_max, rx[fi]);
+            }
+        for (int k = w.z0(); k <= kz_end; ++k)
+            for (int i = 0; i < w.nx; ++i) {
+                const std::size_t fi = g.face(2, i, 0, k);
+                st.div_z(i, k, d);
+                rz[fi] = d * dt / (kExplicitViscousShare * inertia(w.fz.eps_f[fi]));
+                r_max = std::max(r_max, rz[fi]);
+            }
+    }
+    // RKL1 with s stages is stable up to r = (s² + s)/2 (Meyer, Balsara & Aslam 2012, with the
+    // factor-2 margin of the explicit share); faces beyond the stage cap are slowed to that limit.
+    int stages = 1;
+    const int cap = std::max(1, s.numerics.viscous_stages_max);
+    while (stages < cap && 0.5 * (stages * stages + stages) < r_max) ++stages;
+    const double limit = 0.5 * (stages * stages + stages);
+    auto scale = [limit](double r) { return r > limit ? limit / r : 1.0; };
+    Phase prev = w.solids, cur = w.solids, next = w.solids;  // Y_{j−2}, Y_{j−1}, Y_j with ghosts
+    const double mu_tilde_1 = 2.0 / (stages * stages + stages);
+    for (int j = 1; j <= stages; ++j) {
+        const double mu = (2.0 * j - 1.0) / j, nu = (1.0 - j) / j, mu_t = mu * mu_tilde_1;
+        const Stress st{cur.ux, cur.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
+        double d = 0.0;
+        for (int k = 0; k < w.nz; ++k)
+            for (int i = w.x0(); i < w.nx; ++i) {
+                const std::size_t fi = g.face(0, i, 0, k);
+                const double rate = scale(rx[fi]) * st.div_x(i, k, d) / inertia(w.fx.eps_f[fi]);
+                next.ux(i, k) = j == 1 ? cur.ux(i, k) + mu_tilde_1 * dt * rate
+                                       : mu * cur.ux(i, k) + nu * prev.ux(i, k) + mu_t * dt * rate;
+            }
+        for (int k = w.z0(); k <= kz_end; ++k)
+            for (int i = 0; i < w.nx; ++i) {
+                const std::size_t fi = g.face(2, i, 0, k);
+                const double rate = scale(rz[fi]) * st.div_z(i, k, d) / inertia(w.fz.eps_f[fi]);
+                next.uz(i, k) = j == 1 ? cur.uz(i, k) + mu_tilde_1 * dt * rate
+                                       : mu * cur.uz(i, k) + nu * prev.uz(i, k) + mu_t * dt * rate;
+            }
+        if (w.px)
+            for (int k = 0; k < w.nz; ++k) next.ux(w.nx, k) = next.ux(0, k);
+        if (w.pz)
+            for (int i = 0; i < w.nx; ++i) next.uz(i, w.nz) = next.uz(i, 0);
+        fill_velocity_ghosts(s, true, w, next);
+        std::swap(prev, cur);
+        std::swap(cur, next);
+    }
+    fx_force.assign(nfx, 0.0);
+    fz_force.assign(nfz, 0.0);
+    for (int k = 0; k < w.nz; ++k)
+        for (int i = w.x0(); i < w.nx; ++i) {
+            const std::size_t fi = g.face(0, i, 0, k);
+            fx_force[fi] = inertia(w.fx.eps_f[fi]) * (cur.ux(i, k) - w.solids.ux(i, k)) / dt;
+        }
+    for (int k = w.z0(); k <= kz_end; ++k)
+        for (int i = 0; i < w.nx; ++i) {
+            const std::size_t fi = g.face(2, i, 0, k);
+            fz_force[fi] = inertia(w.fz.eps_f[fi]) * (cur.uz(i, k) - w.solids.uz(i, k)) / dt;
+        }
+}
+}  // namespace
+
 void momentum_predictor(const TfmSettings& s, double dt, StepWork& w) {
     const auto& g = s.grid;
     const auto& ph = s.phases;
     const auto lim = s.numerics.convection;
     const Phase &G = w.gas, &S = w.solids;
     const Stress sg{G.ux, G.uz, w.mu_gas, w.mu_gas, w.dx, w.dz, false};
-    const Stress ss{S.ux, S.uz, w.mu_s, w.lambda_s, w.dx, w.dz, true};
     const bool implicit = s.numerics.implicit_drag;
     phase_fluxes(w, false, w.gas);
     phase_fluxes(w, true, w.solids);
+    std::vector<double> visc_x, visc_z;
+    solids_viscous_force(s, dt, w, visc_x, visc_z);
     for (int k = 0; k < w.nz; ++k)
         for (int i = w.x0(); i < w.nx; ++i) {
             const std::size_t fi = g.face(0, i, 0, k);
@@ -193,7 +290,7 @@ void momentum_predictor(const TfmSettings& s, double dt, StepWork& w) {
                 (p == &G ? in.conv_g : in.conv_s) = c;
             }
             in.visc_g = sg.div_x(i, k, in.diag_g);
-            in.visc_s = ss.div_x(i, k, in.diag_s);
+            in.visc_s = visc_x[fi];  // sub-cycled: nothing implicit left (diag_s = 0)
             solve_face(in, implicit, false, w.fx, fi);
 
             w.fx.A_s[fi] = correction_coefficient(in.eps, in.beta, ph.rho_g, ph.rho_s, dt);
@@ -213,7 +310,7 @@ void momentum_predictor(const TfmSettings& s, double dt, StepWork& w) {
                 (p == &G ? in.conv_g : in.conv_s) = c;
             }
             in.visc_g = sg.div_z(i, k, in.diag_g);
-            in.visc_s = ss.div_z(i, k, in.diag_s);
+            in.visc_s = visc_z[fi];
             solve_face(in, implicit, top, w.fz, fi);
 
             w.fz.A_s[fi] = correction_coefficient(in.eps, in.beta, ph.rho_g, ph.rho_s, dt);
