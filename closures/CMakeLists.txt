@@ -4,6 +4,7 @@ mlf_add_module(closures
     ktgf/ktgf_set.cpp
     ktgf/closure_file.cpp
     drag/fitted_drag.cpp
+    drag/fitted_law_check.cpp
     drag/forms/expression_form.cpp
   DEPENDS
     mlf::core)

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "closures/drag/fitted_law_check.hpp"
 #include "core/constants.hpp"
 
 namespace mlf {
@@ -63,6 +64,7 @@ DragLaw make_drag_law(const std::string& name) {
         const std::string path = name.substr(7);
         if (path.empty()) throw InputError(fmt::format("drag law '{}': give the law file, fitted:LAW.toml", name));
         drag::FittedDrag law(drag::read_fitted_law(path));
+        drag::check_fitted_law_values(law, path);
         const auto& s = law.spec();
         ModelInfo info{name,
                        s.form == "expression" ? fmt::format("fitted expression {}", s.expression)

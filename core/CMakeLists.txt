@@ -14,6 +14,8 @@ mlf_add_module(core
     atomic_file.cpp
     csv.cpp
     manifest.cpp
+    interrupt.cpp
+    run_folder.cpp
     grid/staggered_grid.cpp
     grid/boundary.cpp
     grid/pressure_solver.cpp

@@ -1,5 +1,7 @@
 #include "core/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -20,7 +22,9 @@ void write_atomic(const std::filesystem::path& target,
     const auto tmp = temporary_path_for(target);
     try {
         writer(tmp);
-        std::filesystem::rename(tmp, target);
+        std::error_code ec;
+        std::filesystem::rename(tmp, target, ec);
+        if (ec) throw std::runtime_error(fmt::format("cannot write '{}': {}", target.string(), ec.message()));
     } catch (...) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
@@ -30,10 +34,13 @@ void write_atomic(const std::filesystem::path& target,
 
 void write_file_atomic(const std::filesystem::path& target, const std::string& content) {
     write_atomic(target, [&](const std::filesystem::path& tmp) {
+        errno = 0;
         std::ofstream out(tmp, std::ios::binary);
         out << content;
         out.close();
-        if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+        if (!out)
+            throw std::runtime_error(fmt::format("cannot write '{}': {}", target.string(),
+                                                 errno != 0 ? std::strerror(errno) : "the write failed"));
     });
 }
 

@@ -53,6 +53,10 @@ KeySpec& KeySpec::min(double bound, bool inclusive) {
     min_inclusive_ = inclusive;
     return *this;
 }
+KeySpec& KeySpec::non_empty() {
+    non_empty_ = true;
+    return *this;
+}
 KeySpec& KeySpec::max(double bound, bool inclusive) {
     max_ = bound;
     max_inclusive_ = inclusive;
@@ -85,6 +89,8 @@ std::string KeySpec::validate(const CaseValue& value) const {
         return {};
     };
     auto check_choice = [&](const std::string& s) -> std::string {
+        if (s.size() > kMaxCaseValueLength)
+            return fmt::format("the value is {} characters long; at most {} are allowed", s.size(), kMaxCaseValueLength);
         if (choices_.empty()) return {};
         for (const auto& c : choices_)
             if (c == s) return {};
@@ -99,10 +105,14 @@ std::string KeySpec::validate(const CaseValue& value) const {
                 return check_choice(v);
             } else if constexpr (std::is_same_v<V, std::vector<double>> ||
                                  std::is_same_v<V, std::vector<std::int64_t>>) {
+                if (non_empty_ && v.empty()) return "the list is empty; give at least one value";
                 for (auto x : v)
                     if (auto p = check_number(static_cast<double>(x)); !p.empty()) return p;
                 return {};
             } else if constexpr (std::is_same_v<V, std::vector<std::string>>) {
+                if (non_empty_ && v.empty())
+                    return "the list is empty; give at least one"
+                           + (choices_.empty() ? std::string() : " of " + join(choices_, ", "));
                 for (const auto& s : v)
                     if (auto p = check_choice(s); !p.empty()) return p;
                 return {};
@@ -307,8 +317,13 @@ struct Reader {
                 const std::string key(k.str());
                 const int line = line_of(node);
                 if (spec.is_open()) {
-                    if (auto v = convert_open(node)) out.set(key, *v, line);
-                    else problem(line, dotted(path, key), "must be a number, boolean or string");
+                    auto v = convert_open(node);
+                    if (!v) problem(line, dotted(path, key), "must be a number, boolean or string");
+                    else if (const auto* str = std::get_if<std::string>(&*v); str && str->size() > kMaxCaseValueLength)
+                        problem(line, dotted(path, key),
+                                fmt::format("the value is {} characters long; at most {} are allowed", str->size(),
+                                            kMaxCaseValueLength));
+                    else out.set(key, *v, line);
                     continue;
                 }
                 bool known = false;
@@ -407,6 +422,10 @@ Case parse_case(const std::string& text, const std::string& source_name, const C
 
 Case read_case(const std::filesystem::path& file, const CaseSchema& schema) {
     if (!std::filesystem::exists(file)) throw InputError(fmt::format("case file '{}' does not exist", file.string()));
+    std::error_code ec;
+    if (const auto bytes = std::filesystem::file_size(file, ec); !ec && bytes > kMaxCaseFileBytes)
+        throw InputError(fmt::format("case file '{}' is {} bytes long; a case file holds at most {} bytes", file.string(),
+                                     bytes, kMaxCaseFileBytes));
     toml::table tbl;
     try {
         tbl = toml::parse_file(file.string());

@@ -18,6 +18,11 @@
 
 namespace mlf {
 
+// Limits on what a case file may hold, checked before anything else reads it: a value is a name,
+// a path or a short expression, never a document.
+inline constexpr std::size_t kMaxCaseValueLength = 4096;       // characters of one string value
+inline constexpr std::uintmax_t kMaxCaseFileBytes = 4u << 20;  // bytes of a case file
+
 enum class ValueType { Boolean, Integer, Real, String, RealList, IntegerList, StringList };
 
 using CaseValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
@@ -35,6 +40,8 @@ public:
     KeySpec& min(double bound, bool inclusive = true);
     KeySpec& max(double bound, bool inclusive = true);
     KeySpec& choices(std::vector<std::string> allowed);
+    // A list that must hold at least one element.
+    KeySpec& non_empty();
     // Extra check on a well-typed value; returns an error message, or "" when the value is fine.
     KeySpec& check(std::function<std::string(const CaseValue&)> validator);
 
@@ -60,6 +67,7 @@ private:
     bool min_inclusive_ = true;
     bool max_inclusive_ = true;
     std::vector<std::string> choices_;
+    bool non_empty_ = false;
     std::function<std::string(const CaseValue&)> validator_;
 };
 

@@ -75,7 +75,9 @@ std::string CsvTable::to_text() const {
 
 CsvTable parse_csv(const std::string& text, const std::string& source) {
     CsvTable t;
-    std::istringstream in(text);
+    // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the first column name.
+    const bool bom = text.rfind("\xEF\xBB\xBF", 0) == 0;
+    std::istringstream in(bom ? text.substr(3) : text);
     std::string line;
     std::size_t line_no = 0;
     while (std::getline(in, line)) {

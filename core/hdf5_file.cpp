@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
+#include <regex>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -15,10 +17,33 @@ namespace mlf {
 
 namespace {
 
+// The reason the operating system gave for the last failed HDF5 call that came from a failed
+// system call ("No space left on device"): HDF5's file drivers put "errno = N" into a description
+// on its error stack. The stack is read when the error happens (HDF5 calls the "auto" function
+// then), because the handles closed while the exception unwinds clear it.
+thread_local std::string last_system_reason;
+
+herr_t record_system_reason(hid_t stack, void*) {
+    H5Ewalk2(
+        stack, H5E_WALK_DOWNWARD,
+        [](unsigned, const H5E_error2_t* err, void*) -> herr_t {
+            static const std::regex errno_text(R"(errno = ([0-9]+))");
+            std::cmatch m;
+            if (err && err->desc && std::regex_search(err->desc, m, errno_text)) {
+                const int code = std::stoi(m[1].str());
+                if (code != 0) last_system_reason = std::strerror(code);
+            }
+            return 0;
+        },
+        nullptr);
+    return 0;
+}
+
 // HDF5 prints its error stack to stderr by default; our exceptions carry the message instead.
 void silence_hdf5() {
     static const bool done = [] {
         H5::Exception::dontPrint();
+        H5Eset_auto2(H5E_DEFAULT, record_system_reason, nullptr);
         return true;
     }();
     (void)done;
@@ -38,7 +63,10 @@ std::string parent_name(const std::string& absolute) {
 
 std::string detail(const H5::Exception& e) {
     const std::string d = e.getDetailMsg();
-    return d.empty() ? std::string("HDF5 error") : d;
+    std::string text = d.empty() ? std::string("HDF5 error") : d;
+    if (!last_system_reason.empty()) text = last_system_reason + " (" + text + ")";
+    last_system_reason.clear();
+    return text;
 }
 
 std::size_t element_count(const Shape& shape) {
@@ -104,6 +132,12 @@ H5::FileAccPropList unlocked_access() {
 }
 
 }  // namespace
+
+namespace {
+bool hdf5_state_damaged = false;
+}  // namespace
+
+bool hdf5_needs_quick_exit() { return hdf5_state_damaged; }
 
 // --- file -----------------------------------------------------------------------------------
 
@@ -183,7 +217,17 @@ void Hdf5File::flush() {
 void Hdf5File::close() {
     if (!file_) return;
     auto handle = std::move(file_);
-    guard_write(where("/"), [&] { handle->close(); });
+    try {
+        handle->close();
+    } catch (const H5::Exception& e) {
+        // After a failed H5Fclose (e.g. the disk is full) HDF5 keeps the id, and closing it a
+        // second time (which ~H5File would do, and HDF5's own clean-up at exit) crashes inside
+        // HDF5: the handle is abandoned instead and the program must end without that clean-up.
+        const std::string message = fmt::format("{}: cannot write: {}", where("/"), detail(e));
+        (void)handle.release();
+        hdf5_state_damaged = true;
+        throw std::runtime_error(message);
+    }
 }
 
 // --- groups ---------------------------------------------------------------------------------
@@ -531,9 +575,15 @@ void Hdf5Series::append(std::span<const double> row) {
 
 void write_hdf5_atomic(const std::filesystem::path& target, const std::function<void(Hdf5File&)>& fill) {
     write_atomic(target, [&](const std::filesystem::path& tmp) {
-        Hdf5File file = Hdf5File::create(tmp);
-        fill(file);
-        file.close();
+        try {
+            Hdf5File file = Hdf5File::create(tmp);
+            fill(file);
+            file.close();
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {  // the file being written is the temporary one
+            throw std::runtime_error(fmt::format("cannot write '{}': {}", target.string(), e.what()));
+        }
     });
 }
 

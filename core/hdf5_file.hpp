@@ -141,6 +141,10 @@ class Hdf5Series {
     std::size_t rows_ = 0;
 };
 
+// True once HDF5 failed to close a file (a full disk): HDF5's clean-up at program exit would then
+// crash on that file, so the program ends with std::_Exit instead (workflows/main.cpp).
+bool hdf5_needs_quick_exit();
+
 // Writes a whole HDF5 file atomically: `fill` receives a file created at a temporary name, which
 // is closed and renamed to `target` only if `fill` returns normally (core/atomic_file.hpp).
 void write_hdf5_atomic(const std::filesystem::path& target, const std::function<void(Hdf5File&)>& fill);

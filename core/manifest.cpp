@@ -10,7 +10,7 @@ namespace mlf {
 std::string program_version() { return MLF_VERSION_STRING; }
 std::string git_revision() { return MLF_GIT_REVISION; }
 
-Manifest::Manifest(std::filesystem::path run_dir, std::string command) : run_dir_(std::move(run_dir)) {
+Manifest::Manifest(std::filesystem::path run_dir, std::string command) : run_dir_(std::move(run_dir)), record_dir_(run_dir_) {
     json_["program"] = "mlf";
     json_["version"] = program_version();
     json_["git_revision"] = git_revision();
@@ -45,6 +45,7 @@ void Manifest::add_file(const std::string& relative, const std::string& descript
     json_["files"].push_back({{"path", relative}, {"description", description}});
     save();
 }
-void Manifest::save() const { write_file_atomic(run_dir_ / "manifest.json", json_.dump(2) + "\n"); }
+void Manifest::save() const { write_file_atomic(record_dir_ / "manifest.json", json_.dump(2) + "\n"); }
+void Manifest::record_in(std::filesystem::path folder) { record_dir_ = std::move(folder); }
 
 }  // namespace mlf

@@ -32,9 +32,13 @@ public:
     void add_file(const std::string& relative, const std::string& description = {});
     const nlohmann::json& json() const { return json_; }
     void save() const;
+    // Where save() writes manifest.json (default: the run folder). A pipeline keeps its record in
+    // the staging folder until every stage has completed (core/run_folder.hpp).
+    void record_in(std::filesystem::path folder);
 
 private:
     std::filesystem::path run_dir_;
+    std::filesystem::path record_dir_;
     nlohmann::json json_;
 };
 

@@ -14,6 +14,7 @@
 #include "closures/drag_law.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/interrupt.hpp"
 #include "core/progress.hpp"
 #include "core/xdmf.hpp"
 #include "dpm/cfd_dem.hpp"
@@ -217,6 +218,7 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
     const auto t0 = std::chrono::steady_clock::now();
     while (sim->gas_steps() < total) {
         const long step = sim->gas_steps();
+        check_interrupt_with([&] { return fmt::format("dpm: gas step {} of {}, t = {:.6g} s", step, total, sim->time()); });
         if (const long k = ramp.index(step); k >= 0)
             sim->gas().boundaries().face(2, 0).background_velocity = s.ramp_velocities[k];
         sim->step();

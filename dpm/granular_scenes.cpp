@@ -13,6 +13,7 @@
 #include "closures/ktgf/g0_carnahan_starling.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "dpm/periodic_dem.hpp"
 
 namespace mlf::dpm {
@@ -108,6 +109,7 @@ double peculiar_theta(const PeriodicDem& dem, double* kinetic = nullptr) {
 void run_until_collisions(PeriodicDem& dem, long collisions, long chunk, long max_steps) {
     const long start = dem.counters().steps;
     while (dem.counters().collisions < collisions) {
+        check_interrupt_with([&] { return fmt::format("ktgf: granular scene, step {}", dem.counters().steps); });
         dem.run(chunk);
         if (dem.counters().steps - start > max_steps)
             throw SolverError(fmt::format("granular scene: fewer than {} collisions after {} steps; the box is too "
@@ -273,6 +275,7 @@ ShearResult run_shear(const GranularMaterial& m, const ShearSettings& s) {
     const long target = dem.counters().collisions + static_cast<long>(0.5 * s.average_collisions * n);
     dem.reset_overlap_record();
     while (dem.counters().collisions < target || theta.size() < static_cast<std::size_t>(4 * s.blocks)) {
+        check_interrupt_with([&] { return fmt::format("ktgf: shear scene, step {}", dem.counters().steps); });
         const long c0 = dem.counters().collisions;
         const double d0 = dem.counters().dissipated;
         double w[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};

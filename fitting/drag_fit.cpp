@@ -48,6 +48,10 @@ FitParameter parse_parameter_option(const std::string& text) {
     if (parts.size() > 2 && !parts[2].empty()) p.upper = parse_number(parts[2], "parameter " + name + " upper bound");
     if (p.lower > p.upper)
         throw InputError(fmt::format("parameter {}: lower bound {} is above upper bound {}", name, p.lower, p.upper));
+    if (p.lower == p.upper)
+        throw InputError(fmt::format("parameter {}: lower and upper bound are both {}, which leaves nothing to fit; to "
+                                     "hold it at {}, write {}={} and leave it out of the free parameters",
+                                     name, p.lower, p.lower, name, p.lower));
     if (p.initial < p.lower || p.initial > p.upper)
         throw InputError(fmt::format("parameter {}: initial value {} is outside its bounds [{}, {}]", name, p.initial,
                                      p.lower, p.upper));

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/timer.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/lattice_solver.hpp"
@@ -203,6 +204,7 @@ RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z
     double F_prev = 0;
     SteadyWindow window;
     while (solver.steps() < s.max_steps) {
+        check_interrupt_with([&] { return fmt::format("lbm: point phi = {}, Re = {}, lattice step {}", s.phi, s.re, solver.steps()); });
         solver.advance(s.check_interval - 2);
         // Two consecutive steps (one even, one odd): the AA-pattern steady state may carry a
         // period-two staggered mode, which the pair average removes from U_s and the force.

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "tfm/step_work.hpp"
 #include "tfm/tfm_steps.hpp"
 
@@ -171,6 +172,7 @@ double TfmSolver::step() {
 
 void TfmSolver::advance_to(double t_end, const std::function<void(const TfmSolver&)>& after_step) {
     while (state_.time < t_end - 1e-12) {
+        check_interrupt_with([&] { return fmt::format("tfm: t = {:.6g} s of {:.6g} s", state_.time, t_end); });
         const double remaining = t_end - state_.time;
         const double saved = dt_;
         if (dt_ > remaining) dt_ = remaining;

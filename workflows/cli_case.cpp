@@ -6,6 +6,8 @@
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
+#include "core/run_folder.hpp"
 #include "core/manifest.hpp"
 #include "core/timer.hpp"
 #include "workflows/case_schema.hpp"
@@ -25,6 +27,28 @@ std::filesystem::path run_folder(const Case& c, const std::string& out_option) {
     return std::filesystem::path("runs") / c.name;
 }
 
+// What a failed run leaves beside the previous results (failed/failure.json), and the message
+// that tells the user where it is and how to continue.
+nlohmann::json failure_record(const std::exception& e, const std::string& file, const RunFolder& folder,
+                              const std::string& resume_command) {
+    const auto* interrupted = dynamic_cast<const Interrupted*>(&e);
+    nlohmann::json checkpoints = nlohmann::json::array();
+    std::error_code ec;
+    for (auto it = std::filesystem::recursive_directory_iterator(folder.staging(), ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+        if (it->is_regular_file() && it->path().filename().string().find("checkpoint") != std::string::npos &&
+            it->path().filename().string().front() != '.')
+            checkpoints.push_back((folder.failed() / std::filesystem::relative(it->path(), folder.staging())).string());
+    return {{"status", interrupted ? "interrupted" : "failed"},
+            {"signal", interrupted ? signal_name(interrupted->signal()) : ""},
+            {"exit_status", exit_status_for(e)},
+            {"message", e.what()},
+            {"case", file},
+            {"previous_results", folder.root().string()},
+            {"checkpoints", checkpoints},
+            {"resume", resume_command}};
+}
+
 void run_case(const std::string& file, const std::string& out_option, bool resume) {
     const Case c = read_case(file, case_schema());
     std::vector<const Stage*> to_run;
@@ -38,29 +62,60 @@ void run_case(const std::string& file, const std::string& out_option, bool resum
     if (to_run.empty())
         throw InputError(fmt::format("{}: the case has no stage table to run (expected one of: {})", file,
                                      join(known, ", ")));
-    if (c.root.has_table("workflow")) pipeline_stage_names(c);  // validates before anything is written
+    const bool pipeline = c.root.has_table("workflow");
+    if (pipeline) pipeline_stage_names(c);  // validates before anything is written
     check_scene_inputs(c);
     Timer timer;
-    Manifest manifest(run_folder(c, out_option), "mlf run " + file);
-    manifest.set_case(to_json(c.root));
-    manifest.save();
-    spdlog::info("run {}: results in {}", file, manifest.run_dir().string());
-    if (c.root.has_table("workflow")) {
-        run_pipeline(c, manifest, RunOptions{resume, manifest.run_dir(), true});
+    // Everything is written into the staging folder of the run folder; the previous results are
+    // replaced only when the run succeeds (core/run_folder.hpp).
+    RunFolder folder(run_folder(c, out_option), resume);
+    const std::string resume_command = fmt::format("mlf run {} --out {} --resume", file, folder.root().string());
+    try {
+        if (resume && !pipeline && !folder.resuming_failed_run()) folder.copy_previous_outputs_to_staging();
+        Manifest manifest(pipeline ? folder.root() : folder.staging(), "mlf run " + file);
+        if (pipeline) manifest.record_in(folder.staging());
+        manifest.set_case(to_json(c.root));
+        manifest.save();
+        spdlog::info("run {}: results in {}", file, folder.root().string());
+        if (pipeline) {
+            run_pipeline(c, manifest, RunOptions{resume, folder.root(), true, {}, {}}, folder);
+            manifest.add_wall_time("total", timer.seconds());
+            manifest.save();
+            folder.commit_files();
+            return;
+        }
+        RunOptions options{resume, folder.staging(), false, {}, {}};
+        const Case resolved = resolve_handoffs(c, options);
+        for (const Stage* stage : to_run) {
+            check_interrupt(fmt::format("the start of stage {}", stage->table));
+            Timer stage_timer;
+            spdlog::info("stage {}: {}", stage->table, stage->description);
+            stage->run(resolved, manifest, options);
+            manifest.add_wall_time(stage->table, stage_timer.seconds());
+        }
         manifest.add_wall_time("total", timer.seconds());
         manifest.save();
-        return;
+        folder.commit();
+    } catch (const std::exception& e) {
+        const nlohmann::json record = failure_record(e, file, folder, resume_command);
+        folder.fail(record);
+        const std::string kept = fmt::format("the previous results in {} are unchanged; this run's output and log are "
+                                             "in {}",
+                                             folder.root().string(), folder.failed().string());
+        if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e)) {
+            const auto& checkpoints = record["checkpoints"];
+            throw Interrupted(interrupted->signal(),
+                              fmt::format("run of {} {}; {}{}; continue with: {}", file, e.what(), kept,
+                                          checkpoints.empty() ? std::string()
+                                                              : "; last checkpoint: " + checkpoints.back().get<std::string>(),
+                                          resume_command));
+        }
+        // The same kind of failure (so the same exit status), with where its traces are.
+        const std::string message = fmt::format("{}\n  ({})", e.what(), kept);
+        if (dynamic_cast<const InputError*>(&e)) throw InputError(message);
+        if (dynamic_cast<const SolverError*>(&e)) throw SolverError(message);
+        throw std::runtime_error(message);
     }
-    RunOptions options{resume, manifest.run_dir(), false};
-    const Case resolved = resolve_handoffs(c, options);
-    for (const Stage* stage : to_run) {
-        Timer stage_timer;
-        spdlog::info("stage {}: {}", stage->table, stage->description);
-        stage->run(resolved, manifest, options);
-        manifest.add_wall_time(stage->table, stage_timer.seconds());
-    }
-    manifest.add_wall_time("total", timer.seconds());
-    manifest.save();
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/errors.hpp"
 #include "core/progress.hpp"
 #include "dpm/benchmark.hpp"
 #include "dpm/contact_model.hpp"
@@ -20,7 +21,23 @@ struct ContactOptions {
     bool wall = false, json = false;
 };
 
+void check_contact_options(const ContactOptions& o) {
+    auto positive = [](const char* option, double value, const char* what) {
+        if (!std::isfinite(value) || value <= 0.0)
+            throw InputError(fmt::format("{} = {}: {} must be a positive number", option, value, what));
+    };
+    positive("--d", o.d, "the particle diameter [m]");
+    positive("--rho", o.rho, "the particle density [kg/m^3]");
+    positive("--kn", o.k_n, "the normal stiffness [N/m]");
+    positive("--dt-fraction", o.dt_fraction, "the time step as a fraction of t_c");
+    if (!std::isfinite(o.e_n) || o.e_n <= 0.0 || o.e_n > 1.0)
+        throw InputError(fmt::format("--en = {}: the normal restitution must lie in (0, 1]", o.e_n));
+    if (!std::isfinite(o.speed) || o.speed < 0.0)
+        throw InputError(fmt::format("--speed = {}: the impact speed must be >= 0 m/s", o.speed));
+}
+
 void dpm_contact(const ContactOptions& o) {
+    check_contact_options(o);
     const dpm::ContactEnd end = dpm::contact_end_from_string(o.end);
     dpm::Species s{"particle", o.d, o.rho, 0};
     const double m_eff = o.wall ? s.mass() : 0.5 * s.mass();

@@ -48,6 +48,7 @@ void add_compare_schema(CaseSchema& schema) {
     t.key("laws", ValueType::StringList,
           "drag laws by name (mlf drag list), fitted:LAW.toml, or fitted:@fit for this run's [fit] law")
         .default_value(default_compare_laws())
+        .non_empty()
         .check(check_law_names);
     t.key("re", ValueType::RealList, "Reynolds numbers of the curves against phi").default_value(std::vector<double>{1, 10, 100, 300}).min(0.0);
     t.key("phi_at", ValueType::RealList, "solid fractions of the curves against Re")

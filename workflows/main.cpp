@@ -1,5 +1,7 @@
-// mlf: multi-level fluidisation. Exit status: 0 success, 2 bad input, 3 solver failure, 1 other.
+// mlf: multi-level fluidisation. Exit status (README): 0 success, 2 bad input, 3 solver failure,
+// 130/143 interrupted by SIGINT/SIGTERM, 1 other (e.g. a write that failed).
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string_view>
 
@@ -7,11 +9,57 @@
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "core/hdf5_file.hpp"
+#include "core/interrupt.hpp"
 #include "core/log.hpp"
+#include "core/strings.hpp"
 #include "core/manifest.hpp"
 #include "workflows/cli.hpp"
 
+namespace {
+
+// The word of the command line that names no command, with the commands valid there; "" when
+// every word up to the first that is not a command group names a command.
+std::string unknown_command(CLI::App& app, int argc, char** argv) {
+    CLI::App* at = &app;
+    std::string path = "mlf";
+    for (int i = 1; i < argc; ++i) {
+        const std::string word = argv[i];
+        if (word.empty() || word.front() == '-') continue;
+        const auto subs = at->get_subcommands([](CLI::App*) { return true; });
+        if (subs.empty()) return {};
+        std::vector<std::string> names;
+        for (const auto* sub : subs) {
+            if (sub->check_name(word)) {
+                at = const_cast<CLI::App*>(sub);
+                path += " " + word;
+                names.clear();
+                break;
+            }
+            names.push_back(sub->get_name());
+        }
+        if (!names.empty())
+            return fmt::format("unknown command '{}' after '{}'{}; the commands are: {}", word, path,
+                               mlf::did_you_mean(word, names), mlf::join(names, ", "));
+    }
+    return {};
+}
+
+// Ends the program; skips library clean-up that would crash after HDF5 failed to close a file.
+int finish(int status) {
+    if (mlf::hdf5_needs_quick_exit()) {
+        std::fflush(stdout);
+        std::fflush(stderr);
+        spdlog::shutdown();
+        std::_Exit(status);
+    }
+    return status;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+    mlf::install_interrupt_handlers();
     CLI::App app{"mlf: multi-level fluidisation. LBM drag -> fitted laws -> CFD-DEM -> KTGF fits -> two-fluid model."};
     app.require_subcommand(1);
     app.set_version_flag("--version", fmt::format("mlf {} ({})", mlf::program_version(), mlf::git_revision()));
@@ -48,17 +96,24 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
+        if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+            std::fprintf(stderr, "mlf: error: %s\n", unknown.c_str());
+            return mlf::kExitBadInput;
+        }
         app.exit(e);
         return mlf::kExitBadInput;
     } catch (const mlf::InputError& e) {
         std::fprintf(stderr, "mlf: error: %s\n", e.what());
-        return mlf::kExitBadInput;
+        return finish(mlf::kExitBadInput);
     } catch (const mlf::SolverError& e) {
         std::fprintf(stderr, "mlf: solver failed: %s\n", e.what());
-        return mlf::kExitSolverFailed;
+        return finish(mlf::kExitSolverFailed);
+    } catch (const mlf::Interrupted& e) {
+        std::fprintf(stderr, "mlf: %s\n", e.what());
+        return finish(mlf::exit_status_for(e));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "mlf: %s\n", e.what());
-        return mlf::kExitOther;
+        return finish(mlf::kExitOther);
     }
-    return mlf::kExitSuccess;
+    return finish(mlf::kExitSuccess);
 }

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/strings.hpp"
 #include "core/timer.hpp"
 #include "workflows/pipeline_report.hpp"
@@ -183,16 +184,19 @@ std::vector<std::string> pipeline_stage_names(const Case& c) {
     return names;
 }
 
-std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, const RunOptions& options) {
-    Case c = resolve_handoffs(input, RunOptions{options.resume, manifest.run_dir(), true});
+std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, const RunOptions& options,
+                                       RunFolder& folder) {
+    Case c = resolve_handoffs(input, RunOptions{options.resume, manifest.run_dir(), true, {}, {}});
     size_scenes(c, manifest);
     const StageCache cache(manifest.run_dir());
     const auto& force = c.root.table("workflow").strings("force");
     std::vector<StageOutcome> outcomes;
     const auto chosen = selected_stages(c);
     for (const Stage* stage : chosen) {
+        check_interrupt(fmt::format("the start of stage {}", stage->table));
         StageOutcome outcome{stage->table, false, 0.0, stage_hash(c, *stage, outcomes, manifest.run_dir())};
         const bool forced = std::find(force.begin(), force.end(), stage->table) != force.end();
+        const std::filesystem::path staged = folder.staging() / stage->table;
         if (!forced && cache.is_fresh(stage->table, outcome.hash)) {
             outcome.cached = true;
             spdlog::info("stage {}: cached result is current ({}), not recomputed", stage->table, outcome.hash);
@@ -201,14 +205,37 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
             outcomes.push_back(outcome);
             continue;
         }
-        const bool resuming = options.resume && cache.recorded_hash(stage->table).empty();
+        // A stage resumes from what a failed or interrupted run left in its folder (failed/<stage>/,
+        // moved into the staging folder by --resume).
+        const bool resuming = options.resume && std::filesystem::exists(staged);
+        if (resuming) {
+            std::ifstream record(staged / "stage.json");
+            const auto rec = nlohmann::json::parse(record, nullptr, false);
+            if (rec.is_object() && rec.value("hash", outcome.hash) != outcome.hash)
+                manifest.add_warning(fmt::format("{}: resumed from a run with other inputs (hash {}, now {}); the "
+                                                 "checkpoint must still fit the case",
+                                                 stage->table, rec.value("hash", ""), outcome.hash));
+        } else {
+            std::filesystem::remove_all(staged);
+        }
         spdlog::info("stage {} ({}/{}): {}{}", stage->table, outcomes.size() + 1, chosen.size(), stage->description,
                      resuming ? " (resuming)" : "");
-        cache.mark_started(stage->table, outcome.hash);
-        Manifest stage_manifest(cache.stage_dir(stage->table), "stage " + stage->table);
+        cache.mark_started(stage->table, outcome.hash, staged);
+        Manifest stage_manifest(staged, "stage " + stage->table);
         stage_manifest.set_case(to_json(c.root.table(stage->table)));
         Timer timer;
-        stage->run(c, stage_manifest, RunOptions{resuming, manifest.run_dir(), true});
+        RunOptions stage_options{resuming, manifest.run_dir(), true, stage->table, staged};
+        try {
+            stage->run(c, stage_manifest, stage_options);
+        } catch (const std::exception& e) {
+            const bool interrupted = dynamic_cast<const Interrupted*>(&e) != nullptr;
+            try {
+                cache.mark_ended(stage->table, outcome.hash, interrupted ? "interrupted" : "failed", e.what(), staged);
+            } catch (const std::exception& record_error) {
+                spdlog::warn("stage {}: cannot record the failure: {}", stage->table, record_error.what());
+            }
+            throw;
+        }
         outcome.wall_s = timer.seconds();
         stage_manifest.add_wall_time(stage->table, outcome.wall_s);
         stage_manifest.save();
@@ -218,11 +245,15 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
             manifest.add_file(stage->table + "/" + files.back(), f.value("description", ""));
         }
         merge_stage_record(manifest, stage->table, stage_manifest.json(), false);
-        cache.mark_complete(stage->table, outcome.hash, files, outcome.wall_s);
+        cache.mark_complete(stage->table, outcome.hash, files, outcome.wall_s, staged);
+        folder.commit_entry(stage->table);  // the completed stage replaces its previous result at once
         if (stage->table == "dpm") check_visited_range(c, cache.stage_dir("dpm") / "manifest.json", manifest);
         manifest.add_wall_time(stage->table, outcome.wall_s);
         outcomes.push_back(outcome);
     }
+    // Every stage completed: the run's record replaces the previous one, then the report is drawn
+    // from the stage folders.
+    manifest.record_in(manifest.run_dir());
     nlohmann::json summary = nlohmann::json::array();
     for (const auto& o : outcomes)
         summary.push_back({{"stage", o.stage}, {"cached", o.cached}, {"hash", o.hash}, {"wall_s", o.wall_s}});

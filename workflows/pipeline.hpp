@@ -9,6 +9,7 @@
 
 #include "core/case_file.hpp"
 #include "core/manifest.hpp"
+#include "core/run_folder.hpp"
 #include "workflows/pipeline_report.hpp"
 #include "workflows/stages.hpp"
 
@@ -33,7 +34,11 @@ Case resolve_handoffs(const Case& c, const RunOptions& options);
 // [workflow] table (called before anything is written).
 std::vector<std::string> pipeline_stage_names(const Case& c);
 
-// Runs the pipeline described by `c` (which has a [workflow] table) into manifest.run_dir().
-std::vector<StageOutcome> run_pipeline(const Case& c, Manifest& manifest, const RunOptions& options);
+// Runs the pipeline described by `c` (which has a [workflow] table) into manifest.run_dir() =
+// folder.root(): each stage that is not cached runs in folder.staging()/<stage>/ and replaces
+// <root>/<stage>/ when it completes; a stage that fails leaves <root>/<stage>/ as it was and its
+// stage.json (in the staging folder, later failed/<stage>/) says "failed" or "interrupted".
+std::vector<StageOutcome> run_pipeline(const Case& c, Manifest& manifest, const RunOptions& options,
+                                       RunFolder& folder);
 
 }  // namespace mlf

@@ -63,15 +63,27 @@ bool StageCache::is_fresh(const std::string& stage, const std::string& hash) con
     return true;
 }
 
-void StageCache::mark_started(const std::string& stage, const std::string& hash) const {
-    std::filesystem::create_directories(stage_dir(stage));
-    write_file_atomic(stage_dir(stage) / "stage.json",
+void StageCache::mark_started(const std::string& stage, const std::string& hash,
+                              const std::filesystem::path& folder) const {
+    const auto dir = folder.empty() ? stage_dir(stage) : folder;
+    std::filesystem::create_directories(dir);
+    write_file_atomic(dir / "stage.json",
                       nlohmann::json{{"stage", stage}, {"hash", hash}, {"status", "running"}}.dump(2) + "\n");
 }
 
+void StageCache::mark_ended(const std::string& stage, const std::string& hash, const std::string& status,
+                            const std::string& message, const std::filesystem::path& folder) const {
+    const auto dir = folder.empty() ? stage_dir(stage) : folder;
+    write_file_atomic(dir / "stage.json", nlohmann::json{{"stage", stage}, {"hash", hash}, {"status", status},
+                                                         {"message", message}}
+                                                  .dump(2) +
+                                              "\n");
+}
+
 void StageCache::mark_complete(const std::string& stage, const std::string& hash,
-                               const std::vector<std::string>& files, double wall_s) const {
-    write_file_atomic(stage_dir(stage) / "stage.json",
+                               const std::vector<std::string>& files, double wall_s,
+                               const std::filesystem::path& folder) const {
+    write_file_atomic((folder.empty() ? stage_dir(stage) : folder) / "stage.json",
                       nlohmann::json{{"stage", stage}, {"hash", hash}, {"status", "complete"}, {"files", files},
                                      {"wall_s", wall_s}}
                               .dump(2) +

@@ -28,11 +28,15 @@ public:
     bool is_fresh(const std::string& stage, const std::string& hash) const;
     // The hash recorded for a completed stage ("" if none).
     std::string recorded_hash(const std::string& stage) const;
-    // Records completion (atomically) with the files it wrote, relative to the stage folder.
+    // Records completion (atomically) with the files it wrote, relative to the stage folder, in
+    // `folder` (default stage_dir(stage); a pipeline passes the stage's staging folder).
     void mark_complete(const std::string& stage, const std::string& hash, const std::vector<std::string>& files,
-                       double wall_s) const;
+                       double wall_s, const std::filesystem::path& folder = {}) const;
     // Marks a stage as started (removes any completion record) before it runs.
-    void mark_started(const std::string& stage, const std::string& hash) const;
+    void mark_started(const std::string& stage, const std::string& hash, const std::filesystem::path& folder = {}) const;
+    // Records that a stage did not complete: status "failed" or "interrupted", with the message.
+    void mark_ended(const std::string& stage, const std::string& hash, const std::string& status,
+                    const std::string& message, const std::filesystem::path& folder = {}) const;
 
 private:
     std::filesystem::path run_dir_;

@@ -14,11 +14,16 @@ namespace mlf {
 
 struct RunOptions {
     bool resume = false;                // continue an interrupted stage from its checkpoint
-    std::filesystem::path run_root;     // the run folder
+    std::filesystem::path run_root;     // the run folder (a single-stage run: its staging folder)
     bool pipeline = false;              // stages write into run_root/<stage>/ (the [workflow] layout)
+    // In a pipeline, the stage that runs writes into its staging folder, which replaces
+    // run_root/<stage>/ when it completes (core/run_folder.hpp).
+    std::string running;
+    std::filesystem::path running_dir;
 
     // Where the outputs of `stage` are: run_root/<stage>/ in a pipeline, run_root otherwise.
     std::filesystem::path stage_output(const std::string& stage) const {
+        if (!running_dir.empty() && stage == running) return running_dir;
         return pipeline ? run_root / stage : run_root;
     }
 };

@@ -193,7 +193,7 @@ TEST_F(PipelineLevels, KilledInTheDpmStageAndResumedGivesTheSameNumbers) {
     const fs::path run = dir_ / "killed_run";
     const fs::path case_file = tiny_case(dir_, "tiny");
     const bool killed = run_and_kill_when({"run", case_file.string(), "--out", run.string()},
-                                          run / "dpm" / "checkpoint.h5", run / "ktgf");
+                                          run / ".staging" / "dpm" / "checkpoint.h5", run / "ktgf");
     ASSERT_TRUE(killed) << "the run finished before its first DPM checkpoint; the tiny case checkpoints too late";
     EXPECT_FALSE(fs::exists(run / "tfm" / "series.csv"));
     ASSERT_EQ(run_mlf("run " + case_file.string() + " --out " + run.string() + " --resume"), 0);
