@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -420,12 +421,39 @@ Case parse_case(const std::string& text, const std::string& source_name, const C
     return resolve(tbl, source_name, schema);
 }
 
+namespace {
+// The message for a case file too large to read: names the first line holding a value longer
+// than any value may be (the usual cause), without parsing the file.
+std::string oversized_case_file(const std::filesystem::path& file, std::uintmax_t bytes) {
+    std::ifstream in(file, std::ios::binary);
+    std::string line, table;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const auto first = line.find_first_not_of(" \t");
+        if (first != std::string::npos && line[first] == '[' && line.size() < 256) {
+            const auto close = line.find(']', first);
+            table = line.substr(first, close == std::string::npos ? std::string::npos : close - first);
+            table.erase(std::remove(table.begin(), table.end(), '['), table.end());
+            continue;
+        }
+        if (line.size() <= kMaxCaseValueLength) continue;
+        const auto eq = line.find('=');
+        std::string key = line.substr(0, std::min<std::size_t>(eq == std::string::npos ? 0 : eq, 128));
+        key.erase(0, key.find_first_not_of(" \t"));
+        key.erase(key.find_last_not_of(" \t") + 1);
+        return fmt::format("{}:{}: '{}': the value is about {} characters long; at most {} are allowed", file.string(),
+                           number, table.empty() ? key : table + "." + key, line.size() - (eq == std::string::npos ? 0 : eq + 1),
+                           kMaxCaseValueLength);
+    }
+    return fmt::format("case file '{}' is {} bytes long; a case file holds at most {} bytes", file.string(), bytes,
+                       kMaxCaseFileBytes);
+}
+}  // namespace
+
 Case read_case(const std::filesystem::path& file, const CaseSchema& schema) {
     if (!std::filesystem::exists(file)) throw InputError(fmt::format("case file '{}' does not exist", file.string()));
     std::error_code ec;
     if (const auto bytes = std::filesystem::file_size(file, ec); !ec && bytes > kMaxCaseFileBytes)
-        throw InputError(fmt::format("case file '{}' is {} bytes long; a case file holds at most {} bytes", file.string(),
-                                     bytes, kMaxCaseFileBytes));
+        throw InputError(oversized_case_file(file, bytes));
     toml::table tbl;
     try {
         tbl = toml::parse_file(file.string());

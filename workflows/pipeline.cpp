@@ -254,6 +254,7 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
     // Every stage completed: the run's record replaces the previous one, then the report is drawn
     // from the stage folders.
     manifest.record_in(manifest.run_dir());
+    std::filesystem::remove(folder.staging() / "manifest.json");
     nlohmann::json summary = nlohmann::json::array();
     for (const auto& o : outcomes)
         summary.push_back({{"stage", o.stage}, {"cached", o.cached}, {"hash", o.hash}, {"wall_s", o.wall_s}});

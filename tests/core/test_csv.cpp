@@ -21,6 +21,15 @@ std::string input_error(const std::function<void()>& fn) {
     return "(no InputError)";
 }
 
+// Spreadsheet exports start with a UTF-8 byte-order mark, invisible in an editor; it must not
+// become part of the first column's name (a column 'phi' that is not found).
+TEST_F(CsvTest, ByteOrderMarkIsNotPartOfTheFirstColumnName) {
+    const CsvTable t = parse_csv("\xEF\xBB\xBFphi,re,F_d\n0.1,1,3\n", "bom.csv");
+    ASSERT_EQ(t.columns.size(), 3u);
+    EXPECT_EQ(t.columns[0], "phi");
+    EXPECT_EQ(t.rows.at(0).at(0), "0.1");
+}
+
 TEST_F(CsvTest, RoundTripThroughFile) {
     CsvTable t;
     t.columns = {"phi", "re", "F_d"};

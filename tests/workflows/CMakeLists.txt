@@ -12,3 +12,10 @@ if(TARGET mlf_dpm AND TARGET mlf_lbm AND TARGET mlf_tfm AND TARGET mlf_fitting)
                TIMEOUT 300)
   add_dependencies(test_pipeline_levels mlf)
 endif()
+# Nothing lost: staging, failed/, the folder lock, write failures (through write_failure_preload,
+# an LD_PRELOAD hook that fails writes as a full disk does), signals, and bad-input defects.
+add_library(mlf_write_failure_preload MODULE write_failure_preload.cpp)
+mlf_add_test(test_run_folder SOURCES test_run_folder.cpp LABELS unit DEPENDS mlf::workflows TIMEOUT 180)
+target_compile_definitions(test_run_folder PRIVATE
+  MLF_WRITE_FAILURE_PRELOAD="$<TARGET_FILE:mlf_write_failure_preload>")
+add_dependencies(test_run_folder mlf mlf_write_failure_preload)
