@@ -139,6 +139,21 @@ bool hdf5_state_damaged = false;
 
 bool hdf5_needs_quick_exit() { return hdf5_state_damaged; }
 
+namespace {
+// Closes a dataset after a failed write. As for a file (Hdf5File::close), a handle whose close
+// fails is abandoned rather than closed again by ~DataSet (which prints to stderr), and the
+// program ends without HDF5's clean-up.
+void close_or_abandon(std::unique_ptr<H5::DataSet>& d) noexcept {
+    if (!d) return;
+    try {
+        d->close();
+    } catch (const H5::Exception&) {
+        (void)d.release();
+        hdf5_state_damaged = true;
+    }
+}
+}  // namespace
+
 // --- file -----------------------------------------------------------------------------------
 
 Hdf5File::Hdf5File(std::filesystem::path file, std::unique_ptr<H5::H5File> handle)
@@ -307,9 +322,15 @@ void Hdf5File::write_any(const std::string& dataset, const void* data, std::size
                                : bytes == 8 ? H5::PredType::NATIVE_INT64
                                             : H5::PredType::NATIVE_INT32;
     guard_write(where(name), [&] {
-        H5::DataSet d = handle().createDataSet(name, type, make_space(shape), H5::DSetCreatPropList::DEFAULT,
-                                               H5::DSetAccPropList::DEFAULT, with_parents());
-        if (count > 0) d.write(data, type);
+        auto d = std::make_unique<H5::DataSet>(handle().createDataSet(
+            name, type, make_space(shape), H5::DSetCreatPropList::DEFAULT, H5::DSetAccPropList::DEFAULT, with_parents()));
+        try {
+            if (count > 0) d->write(data, type);
+            d->close();
+        } catch (const H5::Exception&) {
+            close_or_abandon(d);
+            throw;
+        }
     });
     set_attribute(name, "units", units);
 }
@@ -540,7 +561,7 @@ Hdf5Series::Hdf5Series(std::filesystem::path file, std::string name, std::unique
       rows_(rows) {}
 Hdf5Series::Hdf5Series(Hdf5Series&&) noexcept = default;
 Hdf5Series& Hdf5Series::operator=(Hdf5Series&&) noexcept = default;
-Hdf5Series::~Hdf5Series() = default;
+Hdf5Series::~Hdf5Series() { close_or_abandon(dataset_); }
 
 void Hdf5Series::append(double value) {
     if (!row_shape_.empty())
