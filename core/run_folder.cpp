@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <vector>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -169,11 +170,26 @@ void RunFolder::commit() {
     const fs::path trash = root_ / ".replaced";
     fs::remove_all(trash);
     fs::create_directories(trash);
-    for (const auto& name : replaced)
-        if (!reserved(name) && fs::symlink_status(root_ / name).type() != fs::file_type::not_found)
-            fs::rename(root_ / name, trash / name);
-    for (const auto& name : staged) fs::rename(staging() / name, root_ / name);
-    write_file_atomic(root_ / kOutputsRecord, nlohmann::json(staged).dump() + "\n");
+    std::vector<std::string> set_aside, moved_in;
+    try {
+        for (const auto& name : replaced)
+            if (!reserved(name) && fs::symlink_status(root_ / name).type() != fs::file_type::not_found) {
+                fs::rename(root_ / name, trash / name);
+                set_aside.push_back(name);
+            }
+        for (const auto& name : staged) {
+            fs::rename(staging() / name, root_ / name);
+            moved_in.push_back(name);
+        }
+        write_file_atomic(root_ / kOutputsRecord, nlohmann::json(staged).dump() + "\n");
+    } catch (...) {
+        // Put everything back: the staged outputs into the staging folder (which fail() then
+        // keeps as failed/), the previous outputs into place.
+        std::error_code ignored;
+        for (const auto& name : moved_in) fs::rename(root_ / name, staging() / name, ignored);
+        for (const auto& name : set_aside) fs::rename(trash / name, root_ / name, ignored);
+        throw;
+    }
     fs::remove_all(trash);
     fs::remove_all(staging());
     fs::remove_all(failed());

@@ -240,7 +240,9 @@ TEST_F(RunFolderCli, FullDiskOnHdf5OutputExitsOneWithoutCrashing) {
     const fs::path c = write("dpm.toml", dpm_case(0.03, false));
     ASSERT_EQ(mlf(run_args(c, out)).status, 0);
     const auto before = snapshot(out);
-    for (long budget : {20000L, 150000L, 300000L}) {
+    long total = 0;  // bytes the run leaves; it writes more (series grow, the manifest is rewritten)
+    for (const auto& [name, bytes] : before) total += static_cast<long>(bytes.size());
+    for (long budget : {total / 10, total / 2, total * 9 / 10}) {
         const auto r = mlf(run_args(c, out), failing_writes(budget));
         EXPECT_EQ(r.status, 1) << "budget " << budget << ": " << r.out;
         EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
