@@ -3,6 +3,7 @@
 #include <csignal>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "core/errors.hpp"
 
@@ -14,6 +15,9 @@ volatile std::sig_atomic_t received = 0;
 extern "C" void on_signal(int signal) {
     received = signal;
     std::signal(signal, SIG_DFL);  // a second signal ends the program at once
+    static const char note[] = "\nmlf: stopping after the current step (a second Ctrl-C stops at once)\n";
+    const ssize_t ignored = ::write(2, note, sizeof(note) - 1);  // write() is async-signal-safe
+    (void)ignored;
 }
 }  // namespace
 

@@ -285,6 +285,10 @@ TEST_F(RunFolderCli, SigintStopsBetweenStepsRecordsItAndResumes) {
     const pid_t pid = spawn_mlf({"run", c.string(), "--out", out.string()}, log);
     ASSERT_GT(pid, 0);
     ASSERT_TRUE(wait_for(out / ".staging" / "dpm" / "checkpoint.h5", pid)) << read_text(log);
+    // A second run into the same folder meanwhile is refused, naming the first.
+    const auto second = mlf("-q run " + c.string() + " --out " + out.string());
+    EXPECT_EQ(second.status, 2) << second.out;
+    EXPECT_NE(second.out.find("pid " + std::to_string(pid)), std::string::npos) << second.out;
     ::kill(pid, SIGINT);
     int status = 0;
     ::waitpid(pid, &status, 0);
