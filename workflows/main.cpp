@@ -18,14 +18,19 @@
 
 namespace {
 
-// The word of the command line that names no command, with the commands valid there; "" when
-// every word up to the first that is not a command group names a command.
-std::string unknown_command(CLI::App& app, int argc, char** argv) {
+// The word of the command line that names no command, with the commands valid there, or the
+// command group that was given without a command; "" otherwise (CLI11's message is used then).
+std::string unknown_command(CLI::App& app, int argc, char** argv, bool command_missing) {
     CLI::App* at = &app;
     std::string path = "mlf";
     for (int i = 1; i < argc; ++i) {
         const std::string word = argv[i];
-        if (word.empty() || word.front() == '-') continue;
+        if (!word.empty() && word.front() == '-') {
+            if (command_missing && word != "-h" && word != "--help" && at->get_option_no_throw(word) == nullptr)
+                return fmt::format("unknown option '{}' of '{}' ({} --help)", word, path, path);
+            continue;
+        }
+        if (word.empty()) continue;
         const auto subs = at->get_subcommands([](CLI::App*) { return true; });
         if (subs.empty()) return {};
         std::vector<std::string> names;
@@ -42,6 +47,10 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
             return fmt::format("unknown command '{}' after '{}'{}; the commands are: {}", word, path,
                                mlf::did_you_mean(word, names), mlf::join(names, ", "));
     }
+    std::vector<std::string> names;
+    for (const auto* sub : at->get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (command_missing && !names.empty())
+        return fmt::format("'{}' needs a command: {} ({} --help)", path, mlf::join(names, ", "), path);
     return {};
 }
 
@@ -96,7 +105,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+        if (const std::string unknown = unknown_command(app, argc, argv, e.get_name() == "RequiredError");
+            !unknown.empty()) {
             std::fprintf(stderr, "mlf: error: %s\n", unknown.c_str());
             return mlf::kExitBadInput;
         }

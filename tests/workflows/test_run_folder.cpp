@@ -364,6 +364,13 @@ TEST_F(RunFolderCli, UnknownCommandIsNamed) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.out.find("unknown command 'evl'"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("did you mean 'eval'"), std::string::npos) << r.out;
+    r = mlf("drag");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.out.find("'mlf drag' needs a command: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("eval"), std::string::npos) << r.out;
+    r = mlf("--bogus");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.out.find("unknown option '--bogus'"), std::string::npos) << r.out;
 }
 
 #ifdef MLF_HAVE_DPM
