@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include <fcntl.h>
@@ -49,6 +50,23 @@ bool reserved(const std::string& name) {
 }
 
 const char* kOutputsRecord = ".mlf-outputs";
+
+// A manifest written during the run names files by their staging path here and there (a law "to
+// use as fitted:PATH"); once moved into place they are in the run folder itself.
+void point_into_run_folder(const fs::path& manifest, const fs::path& staging, const fs::path& root) {
+    std::ifstream in(manifest);
+    if (!in) return;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const std::string from = (staging / "").string(), to = (root / "").string();
+    bool changed = false;
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+        text.replace(at, from.size(), to);
+        changed = true;
+    }
+    if (changed) write_file_atomic(manifest, text);
+}
 
 }  // namespace
 
@@ -163,6 +181,7 @@ void RunFolder::copy_previous_outputs_to_staging() const {
 void RunFolder::commit() {
     stop_log_file();
     finished_ = true;
+    point_into_run_folder(staging() / "manifest.json", staging(), root_);
     std::set<std::string> staged;
     for (const auto& e : fs::directory_iterator(staging())) staged.insert(e.path().filename().string());
     std::set<std::string> replaced = previous_outputs();
@@ -196,6 +215,7 @@ void RunFolder::commit() {
 }
 
 void RunFolder::commit_entry(const std::string& name) const {
+    point_into_run_folder(staging() / name / "manifest.json", staging(), root_);
     const fs::path trash = root_ / ".replaced";
     fs::remove_all(trash);
     if (fs::exists(root_ / name)) {
@@ -209,6 +229,7 @@ void RunFolder::commit_entry(const std::string& name) const {
 void RunFolder::commit_files() {
     stop_log_file();
     finished_ = true;
+    point_into_run_folder(root_ / "manifest.json", staging(), root_);
     for (const auto& e : fs::directory_iterator(staging()))
         if (e.is_regular_file()) fs::rename(e.path(), root_ / e.path().filename());
     fs::remove_all(staging());

@@ -172,6 +172,8 @@ TEST_F(RunFolderCli, CompletedStagesOfAFailedPipelineStayCached) {
                data;
     };
     ASSERT_EQ(mlf(run_args(write("a.toml", pipeline("bvk_like", "")), out)).status, 0);
+    for (const fs::path& m : {out / "manifest.json", out / "fit" / "manifest.json"})
+        EXPECT_EQ(read_text(m).find(".staging"), std::string::npos) << m << " names a staging path";
     const std::string compare_before = read_text(out / "compare" / "drag_vs_phi.csv");
     write("bad.csv", "phi,re,F_d\n0.1,abc,3\n");
     const auto r = mlf(run_args(write("b.toml", pipeline("koch_hill_like", "data = \"" + (dir() / "bad.csv").string() + "\"\n")), out));
