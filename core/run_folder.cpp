@@ -230,6 +230,18 @@ void RunFolder::commit_files() {
     stop_log_file();
     finished_ = true;
     point_into_run_folder(root_ / "manifest.json", staging(), root_);
+    // The folder held a single-stage run before: its outputs that this pipeline did not write go.
+    if (fs::exists(root_ / kOutputsRecord)) {
+        std::set<std::string> current{"manifest.json", "run.log"};
+        std::ifstream in(root_ / "manifest.json");
+        const auto m = nlohmann::json::parse(in, nullptr, false);
+        if (m.is_object())
+            for (const auto& f : m.value("files", nlohmann::json::array()))
+                if (const fs::path p = f.value("path", ""); !p.empty()) current.insert(p.begin()->string());
+        for (const auto& name : previous_outputs())
+            if (!current.count(name)) fs::remove_all(root_ / name);
+        fs::remove(root_ / kOutputsRecord);
+    }
     for (const auto& e : fs::directory_iterator(staging()))
         if (e.is_regular_file()) fs::rename(e.path(), root_ / e.path().filename());
     fs::remove_all(staging());

@@ -112,6 +112,26 @@ TEST_F(RunFolderTest, PipelineStageFolderIsReplacedWhole) {
     EXPECT_EQ(text_of(root / "dpm" / "new.csv"), "new");
 }
 
+// A pipeline into a folder that held a single-stage run: the old outputs do not linger beside it.
+TEST_F(RunFolderTest, PipelineAfterASingleStageRunRemovesItsOutputs) {
+    const fs::path root = dir() / "run";
+    {
+        RunFolder f(root, false);
+        put(f.staging() / "series.csv", "flat");
+        put(f.staging() / "manifest.json", R"({"program": "mlf", "files": [{"path": "series.csv"}]})");
+        f.commit();
+    }
+    RunFolder f(root, false);
+    put(f.staging() / "dpm" / "series.csv", "stage");
+    f.commit_entry("dpm");
+    put(root / "manifest.json", R"({"program": "mlf", "files": [{"path": "dpm/series.csv"}]})");
+    f.commit_files();
+    EXPECT_FALSE(fs::exists(root / "series.csv"));
+    EXPECT_EQ(text_of(root / "dpm" / "series.csv"), "stage");
+    EXPECT_TRUE(fs::exists(root / "manifest.json"));
+    EXPECT_FALSE(fs::exists(root / ".mlf-outputs"));
+}
+
 TEST_F(RunFolderTest, SecondLockOnABusyFolderIsAnInputErrorNamingThePid) {
     const OutputLock first(dir());
     try {
