@@ -5,6 +5,7 @@ mlf_add_module(closures
     ktgf/closure_file.cpp
     drag/fitted_drag.cpp
     drag/drag_span.cpp
+    drag/fitted_law_check.cpp
     drag/forms/expression_form.cpp
   DEPENDS
     mlf::core)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -53,6 +54,10 @@ KeySpec& KeySpec::min(double bound, bool inclusive) {
     min_inclusive_ = inclusive;
     return *this;
 }
+KeySpec& KeySpec::non_empty() {
+    non_empty_ = true;
+    return *this;
+}
 KeySpec& KeySpec::max(double bound, bool inclusive) {
     max_ = bound;
     max_inclusive_ = inclusive;
@@ -85,6 +90,8 @@ std::string KeySpec::validate(const CaseValue& value) const {
         return {};
     };
     auto check_choice = [&](const std::string& s) -> std::string {
+        if (s.size() > kMaxCaseValueLength)
+            return fmt::format("the value is {} characters long; at most {} are allowed", s.size(), kMaxCaseValueLength);
         if (choices_.empty()) return {};
         for (const auto& c : choices_)
             if (c == s) return {};
@@ -99,10 +106,14 @@ std::string KeySpec::validate(const CaseValue& value) const {
                 return check_choice(v);
             } else if constexpr (std::is_same_v<V, std::vector<double>> ||
                                  std::is_same_v<V, std::vector<std::int64_t>>) {
+                if (non_empty_ && v.empty()) return "the list is empty; give at least one value";
                 for (auto x : v)
                     if (auto p = check_number(static_cast<double>(x)); !p.empty()) return p;
                 return {};
             } else if constexpr (std::is_same_v<V, std::vector<std::string>>) {
+                if (non_empty_ && v.empty())
+                    return "the list is empty; give at least one"
+                           + (choices_.empty() ? std::string() : " of " + join(choices_, ", "));
                 for (const auto& s : v)
                     if (auto p = check_choice(s); !p.empty()) return p;
                 return {};
@@ -307,8 +318,13 @@ struct Reader {
                 const std::string key(k.str());
                 const int line = line_of(node);
                 if (spec.is_open()) {
-                    if (auto v = convert_open(node)) out.set(key, *v, line);
-                    else problem(line, dotted(path, key), "must be a number, boolean or string");
+                    auto v = convert_open(node);
+                    if (!v) problem(line, dotted(path, key), "must be a number, boolean or string");
+                    else if (const auto* str = std::get_if<std::string>(&*v); str && str->size() > kMaxCaseValueLength)
+                        problem(line, dotted(path, key),
+                                fmt::format("the value is {} characters long; at most {} are allowed", str->size(),
+                                            kMaxCaseValueLength));
+                    else out.set(key, *v, line);
                     continue;
                 }
                 bool known = false;
@@ -405,8 +421,39 @@ Case parse_case(const std::string& text, const std::string& source_name, const C
     return resolve(tbl, source_name, schema);
 }
 
+namespace {
+// The message for a case file too large to read: names the first line holding a value longer
+// than any value may be (the usual cause), without parsing the file.
+std::string oversized_case_file(const std::filesystem::path& file, std::uintmax_t bytes) {
+    std::ifstream in(file, std::ios::binary);
+    std::string line, table;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const auto first = line.find_first_not_of(" \t");
+        if (first != std::string::npos && line[first] == '[' && line.size() < 256) {
+            const auto close = line.find(']', first);
+            table = line.substr(first, close == std::string::npos ? std::string::npos : close - first);
+            table.erase(std::remove(table.begin(), table.end(), '['), table.end());
+            continue;
+        }
+        if (line.size() <= kMaxCaseValueLength) continue;
+        const auto eq = line.find('=');
+        std::string key = line.substr(0, std::min<std::size_t>(eq == std::string::npos ? 0 : eq, 128));
+        key.erase(0, key.find_first_not_of(" \t"));
+        key.erase(key.find_last_not_of(" \t") + 1);
+        return fmt::format("{}:{}: '{}': the value is about {} characters long; at most {} are allowed", file.string(),
+                           number, table.empty() ? key : table + "." + key, line.size() - (eq == std::string::npos ? 0 : eq + 1),
+                           kMaxCaseValueLength);
+    }
+    return fmt::format("case file '{}' is {} bytes long; a case file holds at most {} bytes", file.string(), bytes,
+                       kMaxCaseFileBytes);
+}
+}  // namespace
+
 Case read_case(const std::filesystem::path& file, const CaseSchema& schema) {
     if (!std::filesystem::exists(file)) throw InputError(fmt::format("case file '{}' does not exist", file.string()));
+    std::error_code ec;
+    if (const auto bytes = std::filesystem::file_size(file, ec); !ec && bytes > kMaxCaseFileBytes)
+        throw InputError(oversized_case_file(file, bytes));
     toml::table tbl;
     try {
         tbl = toml::parse_file(file.string());

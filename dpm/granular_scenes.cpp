@@ -14,6 +14,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "dpm/dem_system.hpp"
+#include "core/interrupt.hpp"
 
 namespace mlf::dpm {
 
@@ -128,6 +129,7 @@ double rotational_theta(const DemSystem& dem) {
 void run_until_collisions(DemSystem& dem, long collisions, long chunk, long max_steps) {
     const long start = dem.counters().steps;
     while (dem.measurements().collisions < collisions) {
+        check_interrupt_with([&] { return fmt::format("ktgf: granular scene, step {}", dem.counters().steps); });
         dem.run(chunk);
         if (dem.counters().steps - start > max_steps)
             throw SolverError(fmt::format("granular scene: fewer than {} collisions after {} steps; the box is too "
@@ -349,6 +351,7 @@ ShearResult run_shear(const GranularMaterial& m, const ShearSettings& s) {
     const long target = dem.measurements().collisions + static_cast<long>(0.5 * s.average_collisions * n);
     dem.reset_max_overlap();
     while (dem.measurements().collisions < target || theta.size() < static_cast<std::size_t>(4 * s.blocks)) {
+        check_interrupt_with([&] { return fmt::format("ktgf: shear scene, step {}", dem.counters().steps); });
         const long c0 = dem.measurements().collisions;
         const double d0 = dem.measurements().dissipated();
         double w[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};

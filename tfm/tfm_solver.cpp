@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "tfm/step_work.hpp"
 #include "tfm/tfm_steps.hpp"
 
@@ -284,6 +285,7 @@ void TfmSolver::advance_to(double t_end, const std::function<void(const TfmSolve
     const double tiny = 1e-12 * std::max(1.0, std::abs(t_end));
     const auto& n = settings_.numerics;
     while (state_.time < t_end - tiny) {
+        check_interrupt_with([&] { return fmt::format("tfm: t = {:.6g} s of {:.6g} s", state_.time, t_end); });
         // The next target: t_end or a jet switching time before it, so no step straddles a jump
         // of the inflow. The remaining interval is split into equal steps no longer than the one
         // the controller wants (as OpenFOAM's Time::adjustDeltaT does for write times), so the
