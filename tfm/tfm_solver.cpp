@@ -170,9 +170,11 @@ TfmSolver::StableStep TfmSolver::stable_dt(const TfmState& st) const {
 // at the bed surface (splashing particles, ε_s ~ 10⁻³, whose Θ doubles in a step) nor a packed cell
 // where friction carries the stress (cooling by collisions at ε_s ≥ 0.6) sets the step by its
 // relative Θ change, while a uniform granular gas (Haff cooling) is controlled exactly as by the
-// relative change. Measured on the OpenFOAM fluidisedBed twin (docs/validation/tfm.md): with the
-// plain relative change nearly every step was set by such cells, the mean step was 1.5e-4 s
-// against 5e-4 s without any Θ limit, for the same time-mean ΔP and bed height.
+// relative change. Measured on the OpenFOAM fluidisedBed twin to 2 s (docs/validation/tfm.md):
+// with the plain relative change nearly every step was set by such cells (18 497 steps, mean
+// 1.1e-4 s); with this measure 7 863 steps (mean 2.5e-4 s), the rest of the limited steps coming
+// from kinetically active cells in bubble wakes. Without any Θ limit (4 149 steps) the time-mean
+// ΔP/W drifts from 1.009 to 1.074, so the limit stays on by default ([tfm] theta_change).
 double TfmSolver::theta_change_dt(const TfmState& next, double dt) const {
     const auto& n = settings_.numerics;
     if (!(n.max_theta_change > 0.0)) return std::numeric_limits<double>::infinity();
@@ -217,6 +219,7 @@ double TfmSolver::step_within(double cap) {
         limit = dt_ <= stable.dt ? dt_limit_ : stable.limit;
         wanted = std::min(dt_, stable.dt);
     }
+    const DtLimit wanted_limit = limit;  // what set the step before any landing or rejection
     double dt = wanted;
     if (cap < dt) {
         dt = cap;
@@ -250,7 +253,7 @@ double TfmSolver::step_within(double cap) {
         dt_limit_ = DtLimit::Growth;
         if (limit == DtLimit::Landing) {
             proposal = wanted;
-            dt_limit_ = wanted == dt_ ? dt_limit_ : stable_dt(state_).limit;
+            dt_limit_ = wanted_limit;
         }
         const double theta_dt = theta_change_dt(next, dt);
         if (theta_dt < proposal) {
