@@ -1,5 +1,5 @@
 #pragma once
-// A CFD-DEM scene from a case file's [dpm] table (issue 4): the box and its gas grid, the particle
+// A CFD-DEM scene from a case file's [dpm] table: the box and its gas grid, the particle
 // species (diameter, density, count or settled bed height), the soft-sphere contact parameters,
 // the drag law (any closures name or "fitted:PATH"), the distributor (background velocity, jets,
 // a stepwise velocity ramp for packed-bed sweeps), the gas side walls, and what to record.

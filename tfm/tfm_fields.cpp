@@ -258,7 +258,7 @@ void solids_pressure(const TfmSettings& s, const std::vector<double>& eps, const
 // half cell that holds solids, and none from the empty one). eps_d, the TVD value upwinded by the
 // old solids velocity, gives the old volume fluxes of the convection. Measured on the 4 × 80
 // slugging column at U = 0.35 m/s (time-mean ΔP/W over 3 s, van Leer): 1.052 with the TVD value
-// everywhere and advective convection (session 1), 1.007 with these choices.
+// everywhere and advective convection, 1.007 with these choices.
 void compute_drag(const TfmSettings& s, const DragLaw& law, StepWork& w) {
     const auto& g = s.grid;
     const auto lim = s.numerics.convection;

@@ -1,5 +1,5 @@
 #pragma once
-// A scene gets no more model than it needs (DESIGN.md §6, issue 6). Before a pipeline runs, the
+// A scene gets no more model than it needs (docs/design.md §6). Before a pipeline runs, the
 // stages downstream of the DPM are sized from the DPM scene, and every such choice is logged in
 // the manifest with its reason and the case key that overrides it:
 //   - the LBM campaign covers the (φ, Re) range the DPM scene will visit (dpm::estimate_phi_re_range)

@@ -1,5 +1,5 @@
 #pragma once
-// Stage caching for the pipeline (issue 6): each stage's output folder holds stage.json with the
+// Stage caching for the pipeline: each stage's output folder holds stage.json with the
 // content hash of everything the stage read (its case tables, the hashes of the stages upstream
 // of it, the bytes of any input file, the program version). A rerun whose hash matches and whose
 // files are all present skips the stage; any change reruns exactly the stages that depend on it.

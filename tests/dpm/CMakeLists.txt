@@ -1,4 +1,4 @@
-# core/grid is owned by the dpm helper and tested here until tests/core/grid/ has its own hook.
+# core/grid (the staggered gas grid that dpm and tfm share) is tested here, beside its first user.
 mlf_add_test(test_core_grid SOURCES test_core_grid.cpp DEPENDS mlf::core LABELS unit)
 mlf_add_test(test_contact_model SOURCES test_contact_model.cpp DEPENDS mlf::dpm LABELS unit)
 mlf_add_test(test_contacts SOURCES test_contacts.cpp DEPENDS mlf::dpm LABELS validation TIMEOUT 60)

@@ -199,7 +199,7 @@ double intersect_with_weight(const std::vector<double>& U, const std::vector<dou
 // interior (rows 2–14, the homogeneous bed the analytical U_mf describes) against the weight of
 // that bed per unit height, which the test checks; and the whole-column drop against the whole
 // bed weight, recorded only: its partly filled surface cells add weight with little drag, which
-// put it 4.6 % above the analytical value (3.6 % in session 1).
+// put it 4.6 % above the analytical value.
 TEST(TfmValidation, MinimumFluidisationFromVelocitySweepMatchesDragLaw) {
     TfmSettings s = column(0.0);
     TfmSolver base = settled_bed(s);
