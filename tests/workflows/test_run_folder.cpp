@@ -63,6 +63,16 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
     return files;
 }
 
+// The files that differ between two snapshots (added, removed or changed), for a short message.
+std::string changed_files(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+    std::string out;
+    for (const auto& [name, bytes] : a)
+        if (!b.count(name) || b.at(name) != bytes) out += " " + name;
+    for (const auto& [name, bytes] : b)
+        if (!a.count(name)) out += " +" + name;
+    return out;
+}
+
 void expect_no_temporary_files(const fs::path& dir) {
     for (const auto& e : fs::recursive_directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
@@ -75,12 +85,12 @@ std::string compare_case(int n_phi, const std::string& extra = "", bool workflow
 }
 
 // A small CFD-DEM bed (about 0.3 s of wall time per 0.05 s of bed time).
-std::string dpm_case(double end_time, bool workflow) {
+std::string dpm_case(double end_time, bool workflow, const std::string& gas = "") {
     std::ostringstream s;
     if (workflow) s << "[workflow]\nstages = [\"dpm\"]\nreport = false\n";
     s << "[dpm]\nbox = [0.04, 0.01, 0.12]\ncells = [4, 1, 12]\ndrag = \"bvk\"\nend_time = " << end_time << "\n"
       << "[[dpm.species]]\nd = 2.5e-3\nrho = 2526.0\nbed_height = 0.03\n"
-      << "[dpm.contact]\nk_n = 1e4\ne_n = 0.9\ndt_fraction = 0.1\n[dpm.gas]\nbackground_velocity = 1.0\n"
+      << "[dpm.contact]\nk_n = 1e4\ne_n = 0.9\ndt_fraction = 0.1\n[dpm.gas]\nbackground_velocity = 1.0\n" << gas
       << "[dpm.output]\ninterval = 0.005\nsnapshot_interval = 0.01\naverage_start = 0.02\ncheckpoint_interval = 0.01\n";
     return s.str();
 }
@@ -107,7 +117,7 @@ TEST_F(RunFolderCli, FailedRunLeavesThePreviousResultsByteIdentical) {
     const auto r = mlf(run_args(write("bad.toml", compare_case(9, "data = \"" + (dir() / "bad.csv").string() + "\"\n")), out));
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_NE(r.out.find("unchanged"), std::string::npos) << r.out;
-    EXPECT_EQ(snapshot(out), before) << "a failed run changed the previous results";
+    EXPECT_EQ(changed_files(before, snapshot(out)), "") << "files the failed run changed";
     const auto failure = read_json(out / "failed" / "failure.json");
     EXPECT_EQ(failure["status"], "failed");
     EXPECT_EQ(failure["exit_status"], 2);
@@ -150,7 +160,7 @@ TEST_F(RunFolderCli, FailedPipelineStageKeepsItsCachedResultAndIsNotMarkedCached
     const fs::path bad = write("bad.toml", compare_case(9, "data = \"" + (dir() / "bad.csv").string() + "\"\n", true));
     const auto r = mlf(run_args(bad, out));
     EXPECT_EQ(r.status, 2) << r.out;
-    EXPECT_EQ(snapshot(out), before) << "a failed stage changed the folder";
+    EXPECT_EQ(changed_files(before, snapshot(out)), "") << "files the failed run changed";
     EXPECT_EQ(read_json(out / "compare" / "stage.json")["status"], "complete");
     EXPECT_EQ(read_json(out / "failed" / "compare" / "stage.json")["status"], "failed");
     // The same bad case again: the failed stage is not taken for a cached one.
@@ -231,7 +241,7 @@ TEST_F(RunFolderCli, FullDiskOnTextOutputExitsOneNamingFileAndReason) {
     EXPECT_EQ(r.status, 1) << r.out;
     EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find(out.string()), std::string::npos) << "the message names no path: " << r.out;
-    EXPECT_EQ(snapshot(out), before);
+    EXPECT_EQ(changed_files(before, snapshot(out)), "") << "files the failed run changed";
     expect_no_temporary_files(out);
 }
 
@@ -248,9 +258,27 @@ TEST_F(RunFolderCli, FullDiskOnHdf5OutputExitsOneWithoutCrashing) {
         const auto r = mlf(run_args(c, out), failing_writes(budget));
         EXPECT_EQ(r.status, 1) << "budget " << budget << ": " << r.out;
         EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
-        EXPECT_EQ(snapshot(out), before);
+        EXPECT_EQ(changed_files(before, snapshot(out)), "") << "files the failed run changed";
         expect_no_temporary_files(out);
     }
+}
+
+// A rerun whose gas time step breaks the Courant limit (a solver failure, exit 3, found after
+// snapshots and series have been written) into a folder with a DPM result: once it replaced that
+// result's manifest, fields and particles.
+TEST_F(RunFolderCli, DpmRunThatFailsInTheSolverLeavesTheEarlierResult) {
+    const fs::path out = dir() / "run";
+    ASSERT_EQ(mlf(run_args(write("good.toml", dpm_case(0.03, false)), out)).status, 0);
+    const auto before = snapshot(out);
+    ASSERT_TRUE(before.count("particles.h5") && before.count("fields.xmf"));
+    const auto r = mlf(run_args(write("bad.toml", dpm_case(0.03, false,
+                                                                 "dt = 0.004\n[[dpm.jets]]\nx = 0.02\nwidth = 0.01\n"
+                                                                 "velocity = 10.0\nstart = 0.005\nduration = 0.02\n")), out));
+    EXPECT_EQ(r.status, 3) << r.out;
+    EXPECT_NE(r.out.find("Courant"), std::string::npos) << r.out;
+    EXPECT_EQ(changed_files(before, snapshot(out)), "") << "files the failed run changed";
+    EXPECT_EQ(read_json(out / "failed" / "failure.json")["exit_status"], 3);
+    EXPECT_TRUE(fs::exists(out / "failed" / "particles.h5")) << "the failed run's output is not kept for a look";
 }
 
 // Starts `mlf -q ARGS` with its output in `log`; returns the pid.
