@@ -228,8 +228,11 @@ TEST_F(RunFolderCli, StaleLockOfADeadProcessIsTakenOver) {
 
 // --- write failures ------------------------------------------------------------------------------
 
+// The environment that makes every write fail after `bytes` (ASan, in the sanitize build, must
+// accept a library loaded before it).
 std::string failing_writes(long bytes) {
-    return std::string("LD_PRELOAD=") + MLF_WRITE_FAILURE_PRELOAD + " MLF_TEST_FAIL_WRITES_AFTER=" + std::to_string(bytes);
+    return std::string("ASAN_OPTIONS=verify_asan_link_order=0 LD_PRELOAD=") + MLF_WRITE_FAILURE_PRELOAD +
+           " MLF_TEST_FAIL_WRITES_AFTER=" + std::to_string(bytes);
 }
 
 TEST_F(RunFolderCli, FullDiskOnTextOutputExitsOneNamingFileAndReason) {
