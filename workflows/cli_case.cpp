@@ -91,6 +91,7 @@ void run_case(const std::string& file, const std::string& out_option, bool resum
             Timer stage_timer;
             spdlog::info("stage {}: {}", stage->table, stage->description);
             stage->run(resolved, manifest, options);
+            check_interrupt(fmt::format("the end of stage {}", stage->table));
             manifest.add_wall_time(stage->table, stage_timer.seconds());
         }
         manifest.add_wall_time("total", timer.seconds());

@@ -227,6 +227,9 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
         RunOptions stage_options{resuming, manifest.run_dir(), true, stage->table, staged};
         try {
             stage->run(c, stage_manifest, stage_options);
+            // A signal during a stage's last part (its charts: the plot scripts get it too) must
+            // not let the stage count as complete.
+            check_interrupt(fmt::format("the end of stage {}", stage->table));
         } catch (const std::exception& e) {
             const bool interrupted = dynamic_cast<const Interrupted*>(&e) != nullptr;
             try {
