@@ -4,9 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
-#include <regex>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -27,11 +27,10 @@ herr_t record_system_reason(hid_t stack, void*) {
     H5Ewalk2(
         stack, H5E_WALK_DOWNWARD,
         [](unsigned, const H5E_error2_t* err, void*) -> herr_t {
-            static const std::regex errno_text(R"(errno = ([0-9]+))");
-            std::cmatch m;
-            if (err && err->desc && std::regex_search(err->desc, m, errno_text)) {
-                const int code = std::stoi(m[1].str());
-                if (code != 0) last_system_reason = std::strerror(code);
+            const char* at = err && err->desc ? std::strstr(err->desc, "errno = ") : nullptr;
+            if (at) {
+                const long code = std::strtol(at + 8, nullptr, 10);
+                if (code > 0) last_system_reason = std::strerror(static_cast<int>(code));
             }
             return 0;
         },
