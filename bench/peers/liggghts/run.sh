@@ -9,7 +9,7 @@
 #   FREE_FALL=1 also runs the free-fall scene (in.settle) in both codes.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-mlf=${1:-$here/../../../build/mlf}
+mlf=$(realpath "${1:-$here/../../../build/mlf}")
 steps=${2:-4000}
 relax=1000
 skin=${SKIN:-0.000125}
@@ -45,8 +45,8 @@ for np in 1 2; do
         -var GT $GT -var DT $DT -var RELAX $relax -var STEPS $steps -log log.packed.$np >/dev/null
     # The last "Loop time" line is the timed run of $steps steps.
     loop=$(grep "Loop time" log.packed.$np | tail -1 | awk '{print $4}')
-    contacts=$(awk '/^Step/ {s=1; next} s && NF==4 {c=$4} /^Loop time/ {s=0} END {print c}' log.packed.$np)
-    echo "liggghts np=$np: $(/usr/bin/python3 -c "print(f'{$n*$steps/$loop:.4g}')") particle-steps/s (loop $loop s, $(/usr/bin/python3 -c "print(f'{$contacts/$n:.2f}')") contacts/particle incl. walls)"
+    contacts=$(awk '/^ *Step/ {s=1; next} s && NF==4 {c=$4} /^Loop time/ {s=0} END {print c}' log.packed.$np)
+    echo "liggghts np=$np: $(/usr/bin/python3 -c "print(f'{$n*$steps/$loop:.4g}')") particle-steps/s (loop $loop s, $(/usr/bin/python3 -c "print(f'{$contacts/$n:.2f}')") pair contacts/particle)"
     eval "lig_$np=$loop"
 done
 /usr/bin/python3 - "$json" "$lig_1" "$lig_2" "$steps" "$n" <<'PY'
