@@ -145,6 +145,16 @@ ContactTable::ContactTable(const std::vector<Species>& species, const std::vecto
         }
         pw_[a] = make_coefficients(find(ma, "wall"), species[a].mass(), species[a].radius(), choice_, families_);
     }
+    // A family whose coefficient is zero for every pair gives exactly no force (Coulomb with μ = 0:
+    // F_t = 0 and ξ = 0 at every step; constant rolling with μ_r = 0: M = 0); run it as "none".
+    auto all_zero = [&](double ContactCoefficients::*field) {
+        return std::all_of(pp_.begin(), pp_.end(), [&](const ContactCoefficients& c) { return c.*field == 0.0; }) &&
+               std::all_of(pw_.begin(), pw_.end(), [&](const ContactCoefficients& c) { return c.*field == 0.0; });
+    };
+    if (families_.tangential == TangentialKind::Coulomb && all_zero(&ContactCoefficients::mu))
+        families_.tangential = TangentialKind::None;
+    if (families_.rolling == RollingKind::Constant && all_zero(&ContactCoefficients::mu_r))
+        families_.rolling = RollingKind::None;
 }
 
 double ContactTable::min_collision_time() const {

@@ -82,6 +82,8 @@ public:
     int species_count() const { return ns_; }
     ContactEnd contact_end() const { return choice_.end; }
     const ContactModelChoice& model() const { return choice_; }
+    // The families the engine runs: as named, except that a family whose coefficient is zero for
+    // every pair (Coulomb with friction 0, constant rolling with rolling_friction 0) is "none".
     const ContactFamilies& families() const { return families_; }
     // Shortest collision time over every pair in use (sets the time step).
     double min_collision_time() const;

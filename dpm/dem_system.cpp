@@ -82,10 +82,25 @@ void DemSystem::initialise() {
     compute_forces();
 }
 
+namespace {
+// Whether the contacts exert torques (else ω stays constant and its kicks are skipped).
+bool torques(const ContactFamilies& f) { return f.tangential != TangentialKind::None || f.rolling != RollingKind::None; }
+}  // namespace
+
 void DemSystem::predict_velocities(double half_dt) {
     const std::size_t n = p_.size();
     for (auto& v : pred_) v.resize(n);
     Particles& p = p_;
+    if (!torques(contacts_.families())) {
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double im = half_dt * p.inv_mass[i];
+            pred_[0][i] = p.vx[i] + im * p.fx[i];
+            pred_[1][i] = p.vy[i] + im * p.fy[i];
+            pred_[2][i] = p.vz[i] + im * p.fz[i];
+        }
+        return;
+    }
     double* q[6] = {pred_[0].data(), pred_[1].data(), pred_[2].data(), pred_[3].data(), pred_[4].data(), pred_[5].data()};
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::size_t i = 0; i < n; ++i) {
@@ -99,38 +114,43 @@ void DemSystem::predict_velocities(double half_dt) {
     }
 }
 
+// v += Δt/2 F/m (and ω with the torques); with Drift also x += Δt v afterwards, in the same pass.
+template <bool Drift>
 void DemSystem::kick(double half_dt) {
     const std::size_t n = p_.size();
     Particles& p = p_;
+    const double dt = dt_;
+    const bool spin = torques(contacts_.families());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::size_t i = 0; i < n; ++i) {
-        const double im = half_dt * p.inv_mass[i], ii = half_dt * p.inv_inertia[i];
+        const double im = half_dt * p.inv_mass[i];
         p.vx[i] += im * p.fx[i];
         p.vy[i] += im * p.fy[i];
         p.vz[i] += im * p.fz[i];
-        p.wx[i] += ii * p.tx[i];
-        p.wy[i] += ii * p.ty[i];
-        p.wz[i] += ii * p.tz[i];
+        if (spin) {
+            const double ii = half_dt * p.inv_inertia[i];
+            p.wx[i] += ii * p.tx[i];
+            p.wy[i] += ii * p.ty[i];
+            p.wz[i] += ii * p.tz[i];
+        }
+        if constexpr (Drift) {
+            p.x[i] += dt * p.vx[i];
+            p.y[i] += dt * p.vy[i];
+            p.z[i] += dt * p.vz[i];
+        }
     }
 }
 
 void DemSystem::step() {
     const std::size_t n = p_.size();
-    kick(0.5 * dt_);
-    Particles& p = p_;
-    const double dt = dt_;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (std::size_t i = 0; i < n; ++i) {
-        p.x[i] += dt * p.vx[i];
-        p.y[i] += dt * p.vy[i];
-        p.z[i] += dt * p.vz[i];
-    }
+    (void)n;
+    kick<true>(0.5 * dt_);
     time_ += dt_;
     if (domain_.sheared()) offset_ = lees_edwards_offset(domain_, time_, periods_);
     if (list_.needs_rebuild(p_, threads_, offset_)) rebuild_list();
     predict_velocities(0.5 * dt_);
     compute_forces();
-    kick(0.5 * dt_);
+    kick<false>(0.5 * dt_);
     ++counters_.steps;
 }
 
@@ -198,12 +218,22 @@ void DemSystem::forces() {
     }
     if (!walls_.empty()) wall_forces<Model>(max_overlap, obs);
     const double gx = settings_.gravity[0], gy = settings_.gravity[1], gz = settings_.gravity[2];
+    if (settings_.external_forces) {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double m = 1.0 / p.inv_mass[i];
-        p.fx[i] += p.ex[i] + m * gx;
-        p.fy[i] += p.ey[i] + m * gy;
-        p.fz[i] += p.ez[i] + m * gz;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double m = 1.0 / p.inv_mass[i];
+            p.fx[i] += p.ex[i] + m * gx;
+            p.fy[i] += p.ey[i] + m * gy;
+            p.fz[i] += p.ez[i] + m * gz;
+        }
+    } else if (gx != 0.0 || gy != 0.0 || gz != 0.0) {
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double m = 1.0 / p.inv_mass[i];
+            p.fx[i] += m * gx;
+            p.fy[i] += m * gy;
+            p.fz[i] += m * gz;
+        }
     }
     if constexpr (Obs::active) {
         std::copy(obs.w, obs.w + 9, measurements_.virial.begin());
@@ -308,9 +338,11 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
             const double ox = ra * wxa + rb * p.wx[b], oy = ra * wya + rb * p.wy[b], oz = ra * wza + rb * p.wz[b];
             const double vh[3] = {vxa - vbx + (oy * nz - oz * ny), vya - p.vy[b] + (oz * nx - ox * nz),
                                   vza - p.vz[b] + (ox * ny - oy * nx)};
-            const double qx = ra * pwxa + rb * pv[3][b], qy = ra * pwya + rb * pv[4][b], qz = ra * pwza + rb * pv[5][b];
-            const double vp[3] = {pvxa - pvbx + (qy * nz - qz * ny), pvya - pv[1][b] + (qz * nx - qx * nz),
-                                  pvza - pv[2][b] + (qx * ny - qy * nx)};
+            double vp[3] = {pvxa - pvbx, pvya - pv[1][b], pvza - pv[2][b]};
+            if constexpr (history) {  // the spin part is tangential: only the tangential family reads it
+                const double qx = ra * pwxa + rb * pv[3][b], qy = ra * pwya + rb * pv[4][b], qz = ra * pwza + rb * pv[5][b];
+                vp[0] += qy * nz - qz * ny, vp[1] += qz * nx - qx * nz, vp[2] += qx * ny - qy * nx;
+            }
             const double wa[3] = {wxa, wya, wza}, wb[3] = {p.wx[b], p.wy[b], p.wz[b]};
             double F[3], M[3];
             contact<Model>(row[p.species[b]], delta, nx, ny, nz, vh, vp, wa, wb, p.inv_inertia[a], p.inv_inertia[b], dt,

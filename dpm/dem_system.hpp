@@ -48,6 +48,7 @@ struct DemSettings {
     double skin_fraction = 0.2;  // Verlet skin / d_max
     double max_overlap_fraction = 0.05;
     int threads = 0;             // 0: OpenMP default
+    bool external_forces = true; // add Particles::ex, ey, ez each step (false: scenes without gas)
 };
 
 struct DemCounters {
@@ -114,6 +115,7 @@ private:
     void wall_forces(double& max_overlap, Obs& obs);
     template <class Model>
     double elastic_energy_of() const;
+    template <bool Drift>
     void kick(double half_dt);
     void predict_velocities(double half_dt);
 

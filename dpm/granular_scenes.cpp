@@ -65,6 +65,7 @@ DemSystem make_scene(const GranularMaterial& m, int n, double phi, double shear_
     ds.dt = granular_time_step(m);
     ds.skin_fraction = 0.3;
     ds.threads = 1;
+    ds.external_forces = false;
     DemSystem dem({granular_species(m)}, granular_table(m), ds);
     dem.measure_contacts(true);
     std::mt19937_64 rng(seed);
