@@ -114,43 +114,49 @@ void DemSystem::predict_velocities(double half_dt) {
     }
 }
 
-// v += Δt/2 F/m (and ω with the torques); with Drift also x += Δt v afterwards, in the same pass.
-template <bool Drift>
+// v += Δt/2 F/m, and ω with the torques when the contacts exert any.
 void DemSystem::kick(double half_dt) {
     const std::size_t n = p_.size();
     Particles& p = p_;
-    const double dt = dt_;
-    const bool spin = torques(contacts_.families());
+    if (!torques(contacts_.families())) {
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double im = half_dt * p.inv_mass[i];
+            p.vx[i] += im * p.fx[i];
+            p.vy[i] += im * p.fy[i];
+            p.vz[i] += im * p.fz[i];
+        }
+        return;
+    }
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::size_t i = 0; i < n; ++i) {
-        const double im = half_dt * p.inv_mass[i];
+        const double im = half_dt * p.inv_mass[i], ii = half_dt * p.inv_inertia[i];
         p.vx[i] += im * p.fx[i];
         p.vy[i] += im * p.fy[i];
         p.vz[i] += im * p.fz[i];
-        if (spin) {
-            const double ii = half_dt * p.inv_inertia[i];
-            p.wx[i] += ii * p.tx[i];
-            p.wy[i] += ii * p.ty[i];
-            p.wz[i] += ii * p.tz[i];
-        }
-        if constexpr (Drift) {
-            p.x[i] += dt * p.vx[i];
-            p.y[i] += dt * p.vy[i];
-            p.z[i] += dt * p.vz[i];
-        }
+        p.wx[i] += ii * p.tx[i];
+        p.wy[i] += ii * p.ty[i];
+        p.wz[i] += ii * p.tz[i];
     }
 }
 
 void DemSystem::step() {
     const std::size_t n = p_.size();
-    (void)n;
-    kick<true>(0.5 * dt_);
+    kick(0.5 * dt_);
+    Particles& p = p_;
+    const double dt = dt_;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+        p.x[i] += dt * p.vx[i];
+        p.y[i] += dt * p.vy[i];
+        p.z[i] += dt * p.vz[i];
+    }
     time_ += dt_;
     if (domain_.sheared()) offset_ = lees_edwards_offset(domain_, time_, periods_);
     if (list_.needs_rebuild(p_, threads_, offset_)) rebuild_list();
     predict_velocities(0.5 * dt_);
     compute_forces();
-    kick<false>(0.5 * dt_);
+    kick(0.5 * dt_);
     ++counters_.steps;
 }
 

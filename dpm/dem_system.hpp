@@ -115,7 +115,6 @@ private:
     void wall_forces(double& max_overlap, Obs& obs);
     template <class Model>
     double elastic_energy_of() const;
-    template <bool Drift>
     void kick(double half_dt);
     void predict_velocities(double half_dt);
 
