@@ -6,10 +6,29 @@
 #include <limits>
 #include <type_traits>
 
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
+
 namespace mlf::lbm {
 
 namespace {
 constexpr std::int64_t kParallelCells = 100000;
+
+// Wall closures (boundary.hpp) for the population f_ib(x_f, t+1) coming out of link (x_f, i),
+// from a = f_i*(x_f), b = f_i*(x_f - c_i) and t = f_ib*(x_f): bounce-back (and the fallback of
+// the interpolated schemes where x_f - c_i is solid) copies a; CLI a + c1 (b - t) with
+// c1 = (1 - 2q)/(1 + 2q); Bouzidi c1 a + c2 b (q < 1/2: c1 = 2q, c2 = 1 - 2q) or a/c1 + c2 t
+// (q >= 1/2: c1 = 2q, c2 = (2q - 1)/(2q)); c2 is computed from c1 (the same doubles).
+enum : std::uint8_t { kWallCopy, kWallCentral, kWallBouzidiNear, kWallBouzidiFar };
+inline double wall_value(std::uint8_t mode, double c1, double a, double b, double t) {
+    switch (mode) {
+        case kWallCentral: return a + c1 * (b - t);
+        case kWallBouzidiNear: return c1 * a + (1 - c1) * b;
+        case kWallBouzidiFar: return a / c1 + (c1 - 1) / c1 * t;
+        default: return a;
+    }
+}
 // Software prefetch distance along a stream, in doubles (4 cache lines). The hardware prefetcher
 // does not keep 19 (even step) or 38 (odd step) streams ahead on its own: measured on the 2-core
 // EPYC VM, 32 doubles ahead lifts the empty 128^3 box from ~47 to ~90 MLUPS on one core; 16 to
@@ -51,6 +70,13 @@ LatticeSolver::LatticeSolver(const VoxelGeometry& geometry, CollisionModel colli
     // Runs of consecutive fluid cells along x, row by row (the sweep's work list).
     const int n = geometry.n();
     const std::uint8_t* solid = geometry.solid().data();
+    const auto& links = geometry.links();
+    // Links come in cell order, the order of the spans.
+    std::int32_t next_link = 0;
+    auto links_below = [&](std::int64_t cell) {
+        while (next_link < std::int32_t(links.size()) && links[std::size_t(next_link)].cell < cell) ++next_link;
+        return next_link;
+    };
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y) {
             const std::int64_t row = (std::int64_t(z) * n + y) * n;
@@ -61,10 +87,28 @@ LatticeSolver::LatticeSolver(const VoxelGeometry& geometry, CollisionModel colli
                 }
                 const int x0 = x;
                 while (x < n && !solid[row + x]) ++x;
-                spans_.push_back({row, z, y, x0, x});
+                const std::int32_t l0 = links_below(row + x0);
+                spans_.push_back({row, z, y, x0, x, l0, links_below(row + x)});
             }
         }
-    const auto& links = geometry.links();
+    wall_.reserve(links.size());
+    for (const auto& l : links) {
+        // The closure of boundary.hpp per scheme and link, coefficients as the formulas write them.
+        const double q = l.q;
+        WallLink w{std::int32_t(l.cell % n), l.dir, kWallCopy, 0};
+        if (boundary == BoundaryScheme::CentralLinear && l.behind_is_fluid) {
+            w.mode = kWallCentral;
+            w.c1 = (1 - 2 * q) / (1 + 2 * q);
+        } else if (boundary == BoundaryScheme::Bouzidi && q < 0.5 && l.behind_is_fluid) {
+            w.mode = kWallBouzidiNear;
+            w.c1 = 2 * q;
+        } else if (boundary == BoundaryScheme::Bouzidi && q >= 0.5) {
+            w.mode = kWallBouzidiFar;
+            w.c1 = 2 * q;
+        }
+        wall_.push_back(w);
+    }
+    wall_copy_.assign(2 * links.size(), 0.0);
     even_slots_.reserve(links.size());
     odd_slots_.reserve(links.size());
     for (const auto& l : links) {
@@ -116,13 +160,15 @@ template <class Op>
 concept TwoRate = requires(const Op& op) { op.rate_plus(); };
 
 // The interior x0 <= x < x1 of a fluid run (no wrap-around). Two-rate operators (TRT, BGK) take
-// 8 cells at a time with GCC vector types, then 4: population i of neighbouring cells is one
-// unaligned vector load from the read stream of direction i and one store to its write stream;
-// `shift` = 1 on odd steps offsets the read stream by -c_i,x and the write stream by +c_i,x. The
-// remaining cells (fewer than 4) and other operators go cell by cell.
-template <class Op, bool Measure>
+// 8 cells at a time with GCC vector types; population i of neighbouring cells is one unaligned
+// vector load from the read stream of direction i and one store to its write stream; `shift` = 1
+// on odd steps offsets the read stream by -c_i,x and the write stream by +c_i,x. The last 1-7
+// cells of a run are one masked vector with AVX-512 (lanes past the run load the rest state and
+// store nothing), else 4 cells and the remainder cell by cell. Other operators go cell by cell.
+// before(x_end) runs ahead of the cells below x_end, after(x_end) once they are done.
+template <class Op, bool Measure, class Before, class After>
 inline void interior_run(const Op& op, double* const* src, double* const* dst, int shift, int x0, int x1, double gx,
-                         double gy, double gz, SweepSums& acc) {
+                         double gy, double gz, SweepSums& acc, const Before& before, const After& after) {
     int x = x0;
     if constexpr (TwoRate<Op>) {
         const double wp = op.rate_plus(), wm = op.rate_minus();
@@ -132,22 +178,40 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
             rd[i] = src[i] - shift * kCx[i];
             wr[i] = dst[i] + shift * kCx[i];
         }
-        // `lanes` cells from x: one unaligned vector load per read stream, the collision, one
-        // store per write stream.
-        auto cells = [&]<int lanes>(std::integral_constant<int, lanes>) {
+        // `count` cells from x in a vector of `lanes`: one unaligned (or masked) vector load per
+        // read stream, the collision, one store per write stream.
+        auto cells = [&]<int lanes, bool Masked>(std::integral_constant<int, lanes>, std::bool_constant<Masked>,
+                                                  int count) {
             using V = VecOf<lanes>;
             V F[kQ];  // fully unrolled loops keep F in registers (32 with AVX-512VL)
+#ifdef __AVX512F__
+            const __mmask8 mask = __mmask8((1u << count) - 1);
+#endif
 #pragma GCC unroll 19
             for (int i = 0; i < kQ; ++i) {
                 __builtin_prefetch(rd[i] + x + kPrefetch);
-                std::memcpy(&F[i], rd[i] + x, sizeof(V));
+                if constexpr (Masked) {
+#ifdef __AVX512F__
+                    F[i] = V(_mm512_mask_loadu_pd(_mm512_set1_pd(kW[i]), mask, rd[i] + x));
+#endif
+                } else {
+                    std::memcpy(&F[i], rd[i] + x, sizeof(V));
+                }
             }
             V rho, ux, uy, uz;
             collide_two_rate(F, gx, gy, gz, wp, wm, rho, ux, uy, uz);
 #pragma GCC unroll 19
-            for (int i = 0; i < kQ; ++i) std::memcpy(wr[i] + x, &F[i], sizeof(V));
+            for (int i = 0; i < kQ; ++i) {
+                if constexpr (Masked) {
+#ifdef __AVX512F__
+                    _mm512_mask_storeu_pd(wr[i] + x, mask, __m512d(F[i]));
+#endif
+                } else {
+                    std::memcpy(wr[i] + x, &F[i], sizeof(V));
+                }
+            }
             if constexpr (Measure) {
-                for (int b = 0; b < lanes; ++b) {
+                for (int b = 0; b < (Masked ? count : lanes); ++b) {
                     acc.sx += ux[b];
                     acc.sy += uy[b];
                     acc.sz += uz[b];
@@ -158,10 +222,27 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
                     acc.u2m = std::max(acc.u2m, u2 == u2 ? u2 : std::numeric_limits<double>::infinity());
                 }
             }
-            x += lanes;
+            x += Masked ? count : lanes;
         };
-        while (x + 8 <= x1) cells(std::integral_constant<int, 8>{});
-        if (x + 4 <= x1) cells(std::integral_constant<int, 4>{});
+        using Eight = std::integral_constant<int, 8>;
+        while (x + 8 <= x1) {
+            before(x + 16);  // one vector ahead: its stores settle before the loads
+            cells(Eight{}, std::false_type{}, 8);
+            after(x);
+        }
+#ifdef __AVX512F__
+        if (x < x1) {
+            before(x1);
+            cells(Eight{}, std::true_type{}, x1 - x);
+            after(x);
+        }
+#else
+        if (x + 4 <= x1) {
+            before(x + 4);
+            cells(std::integral_constant<int, 4>{}, std::false_type{}, 4);
+            after(x);
+        }
+#endif
     }
     std::int64_t ro[kQ], wo[kQ];
     for (; x < x1; ++x) {
@@ -169,18 +250,25 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
             ro[i] = x - shift * kCx[i];
             wo[i] = x + shift * kCx[i];
         }
+        before(x + 1);
         update_cell<Op, Measure>(op, src, dst, ro, wo, gx, gy, gz, acc.sx, acc.sy, acc.sz, acc.rs, acc.u2m, acc.rmin,
                                  acc.rmax);
+        after(x + 1);
     }
 }
 }  // namespace
 
-// The fused stream-collide sweep over the fluid runs of every row (spans_, an OpenMP static
-// schedule): no solid test and no branch per cell; the 19 read and 19 write streams of a row are
-// unit-stride in x, so the interior of a run goes 8 or 4 cells per vector operation
-// (interior_run); only cells at x = 0 and x = n-1 (whose neighbours wrap) take the scalar path. Even step: read slot i of the cell, write slot opposite(i) of the cell. Odd step:
-// read slot opposite(i) of x - c_i, write slot i of x + c_i. Different cells never touch the same
-// slot, so the loop carries no dependence.
+// The fused stream-collide-boundary sweep over the fluid runs of every row (spans_, an OpenMP
+// static schedule): no solid test and no branch per cell; the 19 read and 19 write streams of a
+// row are unit-stride in x, so the interior of a run goes 8 cells per vector operation
+// (interior_run); only cells at x = 0 and x = n-1 (whose neighbours wrap) take the scalar path.
+// Even step: read slot i of the cell, write slot opposite(i) of the cell. Odd step: read slot
+// opposite(i) of x - c_i, write slot i of x + c_i. Different cells never touch the same slot, so
+// the loop carries no dependence. The boundary links of a run (lattice_solver.hpp): before its
+// cells, the closure from a (slot A), b (slot B, what x_f streams in as f_i) and t (slot T, the
+// saved copy of f_ib*) goes to T, which x_f then streams in as f_ib; after its cells, the new
+// f_ib* (which the collision of x_f left in B) is copied to A, the slot T of the next step. A and
+// T are the slots of the wall, B the cell's own: no other cell reads or writes them this step.
 template <class Op, bool Odd, bool Measure>
 void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     const int n = geometry_.n();
@@ -188,34 +276,67 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     double* const f = f_.data();
     const double gx = g_[0], gy = g_[1], gz = g_[2];
     const std::int64_t S = std::int64_t(spans_.size());
+    const WallLink* const wall = wall_.data();
+    double* const copy = wall_copy_.data();
+    const bool pending = wall_pending_;
     SweepSums tot;
     // Small boxes run on one thread: below ~1e5 cells the fork-join cost outweighs the sweep.
 #pragma omp parallel if (N > kParallelCells)
     {
         SweepSums acc;
+        double* src[kQ];
+        double* dst[kQ];
+        std::int64_t nb[3][3];  // row index of (0, y + dy, z + dz) at nb[dz + 1][dy + 1]
+        std::int64_t row = -1;
+        auto wrap = [n](int x) { return x < 0 ? x + n : (x >= n ? x - n : x); };
 #pragma omp for schedule(static) nowait
         for (std::int64_t k = 0; k < S; ++k) {
             const Span sp = spans_[std::size_t(k)];
-            double* src[kQ];
-            double* dst[kQ];
-            for (int i = 0; i < kQ; ++i) {
-                if constexpr (Odd) {
+            if (sp.row != row) {  // stream pointers once per row (a row may hold several runs)
+                row = sp.row;
+                for (int dz = -1; dz <= 1; ++dz)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        nb[dz + 1][dy + 1] = (std::int64_t(wrap(sp.z + dz)) * n + wrap(sp.y + dy)) * n;
+                for (int i = 0; i < kQ; ++i) {
                     const int o = opposite(i);
-                    src[i] = f + o * P + (std::int64_t((sp.z - kCz[i] + n) % n) * n + (sp.y - kCy[i] + n) % n) * n;
-                    dst[i] = f + i * P + (std::int64_t((sp.z + kCz[i] + n) % n) * n + (sp.y + kCy[i] + n) % n) * n;
-                } else {
-                    src[i] = f + i * P + sp.row;
-                    dst[i] = f + opposite(i) * P + sp.row;
+                    if constexpr (Odd) {
+                        src[i] = f + o * P + nb[1 - kCz[i]][1 - kCy[i]];
+                        dst[i] = f + i * P + nb[1 + kCz[i]][1 + kCy[i]];
+                    } else {
+                        src[i] = f + i * P + row;
+                        dst[i] = f + o * P + row;
+                    }
                 }
             }
+            // The boundary links of the run, in x order: `ahead` = the first whose closure is still
+            // to be written, `behind` = the first whose copies are still to be saved.
+            std::int32_t ahead = sp.link0, behind = sp.link0;
+            // B: where x_f reads f_i and, after its collision, has written f_ib*; T: where it reads f_ib.
+            auto slot_b = [&](const WallLink& w) { return src[w.dir] + (Odd ? wrap(w.x - kCx[w.dir]) : w.x); };
+            auto before = [&](int x_end) {
+                for (; ahead < sp.link1 && wall[ahead].x < x_end; ++ahead) {
+                    const WallLink& w = wall[ahead];
+                    double* const T = src[opposite(w.dir)] + (Odd ? wrap(w.x + kCx[w.dir]) : w.x);
+                    if (pending) *T = wall_value(w.mode, w.c1, copy[2 * ahead], *slot_b(w), copy[2 * ahead + 1]);
+                }
+            };
+            auto after = [&](int x_end) {
+                for (; behind < sp.link1 && wall[behind].x < x_end; ++behind) {
+                    const WallLink& w = wall[behind];
+                    copy[2 * behind] = dst[w.dir][Odd ? wrap(w.x + kCx[w.dir]) : w.x];  // f_i*
+                    copy[2 * behind + 1] = *slot_b(w);                                   // f_ib*
+                }
+            };
             std::int64_t ro[kQ], wo[kQ];
             auto edge_cell = [&](int x) {
                 for (int i = 0; i < kQ; ++i) {
-                    ro[i] = Odd ? (x - kCx[i] + n) % n : x;
-                    wo[i] = Odd ? (x + kCx[i] + n) % n : x;
+                    ro[i] = Odd ? wrap(x - kCx[i]) : x;
+                    wo[i] = Odd ? wrap(x + kCx[i]) : x;
                 }
+                before(x + 1);
                 update_cell<Op, Measure>(op, src, dst, ro, wo, gx, gy, gz, acc.sx, acc.sy, acc.sz, acc.rs, acc.u2m,
                                          acc.rmin, acc.rmax);
+                after(x + 1);
             };
             // Even steps touch only the cell's own slots, so a whole run is interior; odd steps
             // wrap around at x = 0 and x = n-1.
@@ -225,7 +346,7 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
             const bool last = Odd && x1 == n && x1 > x0;
             if (last) --x1;
             if (first) edge_cell(0);
-            interior_run<Op, Measure>(op, src, dst, Odd ? 1 : 0, x0, x1, gx, gy, gz, acc);
+            interior_run<Op, Measure>(op, src, dst, Odd ? 1 : 0, x0, x1, gx, gy, gz, acc, before, after);
             if (last) edge_cell(n - 1);
         }
         if constexpr (Measure) {
@@ -250,40 +371,32 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     }
 }
 
-void LatticeSolver::boundary_pass(bool after_odd, StepMeasure* m) {
-    const auto& links = geometry_.links();
-    const auto& slots = after_odd ? odd_slots_ : even_slots_;
+void LatticeSolver::materialise(StepMeasure* m) {
+    if (!wall_pending_) return;
+    wall_pending_ = false;
+    const auto& slots = (steps_ - 1) % 2 == 1 ? odd_slots_ : even_slots_;  // parity of the last sweep
     double* f = f_.data();
-    const BoundaryScheme scheme = boundary_;
-    const std::int64_t L = std::int64_t(links.size());
-    auto value = [&](std::int64_t k, double& out_star) {
-        const LinkSlots& s = slots[k];
-        const BoundaryLink& l = links[k];
-        const double a = f[s.fi_star];
-        out_star = a;
-        if (scheme == BoundaryScheme::BounceBack) return a;
-        const double q = l.q;
-        if (scheme == BoundaryScheme::CentralLinear)
-            return l.behind_is_fluid ? a + (1 - 2 * q) / (1 + 2 * q) * (f[s.fi_behind] - f[s.fib_star]) : a;
-        if (q < 0.5) return l.behind_is_fluid ? 2 * q * a + (1 - 2 * q) * f[s.fi_behind] : a;
-        return a / (2 * q) + (2 * q - 1) / (2 * q) * f[s.fib_star];
+    const WallLink* const wall = wall_.data();
+    const std::int64_t L = std::int64_t(wall_.size());
+    auto value = [&](std::int64_t k) {
+        const LinkSlots& s = slots[std::size_t(k)];
+        const WallLink& w = wall[k];
+        return wall_value(w.mode, w.c1, f[s.fi_star], f[s.fi_behind], f[s.fib_star]);
     };
     if (!m) {
         // Reads and writes of different links never touch the same slot (lattice_solver.hpp).
 #pragma omp parallel for schedule(static) if (L > kParallelCells / 4)
-        for (std::int64_t k = 0; k < L; ++k) {
-            double star;
-            f[slots[k].write] = value(k, star);
-        }
+        for (std::int64_t k = 0; k < L; ++k) f[slots[std::size_t(k)].write] = value(k);
         return;
     }
+    const auto& links = geometry_.links();
     m->force.assign(geometry_.spheres(), {0, 0, 0});
     for (std::int64_t k = 0; k < L; ++k) {
-        double star;
-        const double v = value(k, star);
-        f[slots[k].write] = v;
-        const int i = links[k].dir;
-        auto& F = m->force[links[k].sphere];
+        const double star = f[slots[std::size_t(k)].fi_star];
+        const double v = value(k);
+        f[slots[std::size_t(k)].write] = v;
+        const int i = links[std::size_t(k)].dir;
+        auto& F = m->force[links[std::size_t(k)].sphere];
         F[0] += (star + v) * kCx[i];
         F[1] += (star + v) * kCy[i];
         F[2] += (star + v) * kCz[i];
@@ -304,11 +417,13 @@ void LatticeSolver::step(StepMeasure* m) {
             }
         },
         collision_);
-    boundary_pass(odd, m);
+    wall_pending_ = true;
     ++steps_;
+    if (m) materialise(m);
 }
 
 void LatticeSolver::add_mass(double delta) {
+    materialise(nullptr);
     const std::int64_t N = geometry_.cells();
     const std::uint8_t* solid = geometry_.solid().data();
     // w_i = w_opposite(i), so the update is the same in the natural and the swapped layout.

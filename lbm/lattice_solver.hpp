@@ -8,9 +8,17 @@
 // AA pattern (Bailey, Myre, Walsh, Lilja & Saar 2009, ICPP): even steps read and write a cell's
 // own slots (post-collision f_i stored in slot opposite(i)), odd steps read from and write to the
 // neighbours, so one update moves 19 reads + 19 writes = 304 B and needs no second array.
-// Stream and collide are one fused sweep over the cells; sphere boundaries are a second pass over
-// the boundary links only, which writes the populations coming out of the wall into the slots the
-// next sweep reads and sums the momentum exchange (see boundary.hpp).
+// Stream, collide and the sphere boundaries are one sweep over the runs of fluid cells. The
+// boundary closure of a link (x_f, i) (boundary.hpp) needs f_i*(x_f), f_ib*(x_f) and
+// f_i*(x_f - c_i) of the previous step; the last one is what x_f streams in anyway, and the other
+// two sit in slots that no other cell touches in the next step: f_i*(x_f) where the AA pattern
+// puts it, f_ib*(x_f) in a copy the sweep writes, after its collision, into the slot x_f reads
+// f_ib from next (a slot of the solid neighbour or a free slot of x_f). So the sweep, before the
+// cells of a run, evaluates the closure of their links into the slots they are about to read,
+// and after the run saves their f_ib* copies: all while the run's data are in cache. Between
+// steps the wall slots therefore hold those copies ("pending"), not the wall populations;
+// add_mass and the measured steps first write the wall populations ("materialise", the same
+// closure as a pass over the links), which also sums the momentum exchange.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -52,6 +60,15 @@ private:
     struct Span {  // fluid cells x0 <= x < x1 of row (y, z); row = index of (0, y, z)
         std::int64_t row;
         int z, y, x0, x1;
+        std::int32_t link0, link1;  // the boundary links of these cells: wall_[link0, link1)
+    };
+    // A boundary link's closure (boundary.hpp) as the sweep evaluates it: a mode and coefficients
+    // precomputed from q, x of the fluid cell in its row, the direction into the solid.
+    struct WallLink {
+        std::int32_t x;
+        std::int8_t dir;
+        std::uint8_t mode;
+        double c1;
     };
     struct LinkSlots {
         std::int64_t fi_star, fib_star, fi_behind, write;  // offsets into f_
@@ -59,7 +76,9 @@ private:
     void step(StepMeasure* m);
     template <class Op, bool Odd, bool Measure>
     void sweep(const Op& op, StepMeasure* m);
-    void boundary_pass(bool after_odd, StepMeasure* m);
+    // Writes the wall populations of the last step into the slots the next sweep reads (and, with
+    // m, the momentum exchange per sphere): the pending state becomes the plain AA state.
+    void materialise(StepMeasure* m);
 
     const VoxelGeometry& geometry_;
     CollisionModel collision_;
@@ -69,6 +88,9 @@ private:
     std::int64_t stride_ = 0;
     std::vector<Span> spans_;
     std::vector<LinkSlots> even_slots_, odd_slots_;
+    std::vector<WallLink> wall_;  // the boundary links in sweep order (= geometry order)
+    std::vector<double> wall_copy_;  // per link: f_i*(x_f), f_ib*(x_f) of the last step
+    bool wall_pending_ = false;   // the wall slots hold f_ib* copies (see the header comment)
     long steps_ = 0;
 };
 
