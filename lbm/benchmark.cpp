@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -36,15 +37,19 @@ double bandwidth_gb_s(HugePageBuffer& a, int threads) {
     return best;
 }
 
-nlohmann::json mlups(const VoxelGeometry& geo, int threads, long steps) {
-    omp_set_num_threads(threads);
-    LatticeSolver solver(geo, Trt(1.0, 3.0 / 16.0), BoundaryScheme::CentralLinear);
-    solver.set_body_force({1e-6, 0, 0});
-    solver.advance(2);  // first touch and warm-up
-    const double fluid = double(geo.fluid_cells());
+// One geometry's timed blocks at a thread count.
+struct Timing {
+    const VoxelGeometry& geo;
+    LatticeSolver solver;
     double best = 0, best_cpu = 0, total_s = 0, total_cpu = 0;
     nlohmann::json blocks = nlohmann::json::array();
-    for (int b = 0; b < kTimedBlocks; ++b) {
+
+    explicit Timing(const VoxelGeometry& g) : geo(g), solver(g, Trt(1.0, 3.0 / 16.0), BoundaryScheme::CentralLinear) {
+        solver.set_body_force({1e-6, 0, 0});
+        solver.advance(2);  // first touch and warm-up
+    }
+    void block(long steps) {
+        const double fluid = double(geo.fluid_cells());
         Timer t;
         const std::clock_t c0 = std::clock();
         solver.advance(steps);
@@ -57,9 +62,24 @@ nlohmann::json mlups(const VoxelGeometry& geo, int threads, long steps) {
         best = std::max(best, fluid * steps / s / 1e6);
         best_cpu = std::max(best_cpu, fluid * steps / cpu / 1e6);
     }
-    return {{"threads", threads}, {"mlups", best}, {"mlups_blocks", blocks}, {"mlups_per_cpu_core", best_cpu},
-            {"cpu_seconds", total_cpu}, {"cells", geo.cells()}, {"fluid_cells", geo.fluid_cells()},
-            {"boundary_links", geo.links().size()}, {"seconds", total_s}, {"steps_per_block", steps}};
+    nlohmann::json json(int threads, long steps) const {
+        return {{"threads", threads}, {"mlups", best}, {"mlups_blocks", blocks}, {"mlups_per_cpu_core", best_cpu},
+                {"cpu_seconds", total_cpu}, {"cells", geo.cells()}, {"fluid_cells", geo.fluid_cells()},
+                {"boundary_links", geo.links().size()}, {"seconds", total_s}, {"steps_per_block", steps}};
+    }
+};
+
+// The empty box and the porous array at one thread count, their timed blocks interleaved so that
+// both see the same machine (the ratio of the two is the robust figure on a shared VM).
+std::pair<nlohmann::json, nlohmann::json> mlups_pair(const VoxelGeometry& empty, const VoxelGeometry& porous,
+                                                     int threads, long steps) {
+    omp_set_num_threads(threads);
+    Timing e(empty), p(porous);
+    for (int b = 0; b < kTimedBlocks; ++b) {
+        e.block(steps);
+        p.block(steps);
+    }
+    return {e.json(threads, steps), p.json(threads, steps)};
 }
 }  // namespace
 
@@ -81,15 +101,22 @@ nlohmann::json run_lbm_benchmark(const BenchSettings& b) {
     };
     measure_bandwidth("before");
     const VoxelGeometry empty(b.box);
-    nlohmann::json box_runs = nlohmann::json::array();
-    for (int th : {1, 2}) box_runs.push_back(mlups(empty, th, b.steps));
-    spdlog::info("bench lbm: empty {}^3 done", b.box);
-
     const int n_spheres = std::max(1, int(std::lround(0.3 * std::pow(b.random_box, 3) / (M_PI * std::pow(b.random_d, 3) / 6))));
     const double dia = std::cbrt(0.3 * std::pow(b.random_box, 3) * 6 / (M_PI * n_spheres));
     const VoxelGeometry porous(make_random_array(n_spheres, b.random_box, dia, 1));
-    nlohmann::json porous_runs = nlohmann::json::array();
-    for (int th : {1, 2}) porous_runs.push_back(mlups(porous, th, b.steps));
+    nlohmann::json box_runs = nlohmann::json::array(), porous_runs = nlohmann::json::array();
+    nlohmann::json ratios = nlohmann::json::array();
+    for (int th : {1, 2}) {
+        auto [e, p] = mlups_pair(empty, porous, th, b.steps);
+        const double r = p["mlups"].get<double>() / e["mlups"].get<double>();
+        const double r_cpu = p["mlups_per_cpu_core"].get<double>() / e["mlups_per_cpu_core"].get<double>();
+        p["porous_ratio"] = r;
+        ratios.push_back({{"threads", th}, {"porous_ratio", r}, {"porous_ratio_cpu", r_cpu},
+                          {"porous_mlups_per_fluid_cell", p["mlups"]}, {"empty_mlups", e["mlups"]}});
+        box_runs.push_back(std::move(e));
+        porous_runs.push_back(std::move(p));
+        spdlog::info("bench lbm: {} thread(s) done", th);
+    }
     measure_bandwidth("after");
     a = HugePageBuffer{};
     out["bandwidth"] = bw;
@@ -98,7 +125,14 @@ nlohmann::json run_lbm_benchmark(const BenchSettings& b) {
     const double mlups2 = box_runs[1]["mlups"].get<double>();
     const double roof = bw2 * 1000.0 / kBytesPerUpdate;
     out["empty_box"] = {{"box", b.box}, {"runs", box_runs}};
-    out["random_phi_0.3"] = {{"box", b.random_box}, {"spheres", n_spheres}, {"d", dia}, {"runs", porous_runs}};
+    const double fluid_fraction = double(porous.fluid_cells()) / double(porous.cells());
+    out["random_phi_0.3"] = {{"box", b.random_box}, {"spheres", n_spheres}, {"d", dia},
+                             {"fluid_fraction", fluid_fraction}, {"runs", porous_runs}};
+    // MLUPS per fluid cell of the porous array over the empty box's, same thread count, same run;
+    // the headline figure is the 2-thread one (as `mlups`), both are listed.
+    out["porous_ratio"] = ratios[1]["porous_ratio"];
+    out["porous_ratios"] = ratios;
+    out["porous_fluid_fraction"] = fluid_fraction;
     out["mlups"] = mlups2;
     out["bandwidth_gb_s"] = bw2;
     out["bytes_per_update"] = kBytesPerUpdate;

@@ -3,6 +3,8 @@
 // same process. The bandwidth kernel reads and writes every double of a large array once per pass
 // (the traffic of an in-place LBM update, no write-allocate surprise); the roofline of the D3Q19
 // AA-pattern kernel is bandwidth / 304 B per lattice update (19 doubles read + 19 written).
+// porous_ratio: MLUPS per fluid cell of a random phi = 0.3 array (d = 24) over the empty box's,
+// at the same thread count, their timed blocks interleaved in the same run.
 #include <nlohmann/json.hpp>
 
 namespace mlf::lbm {

@@ -1,12 +1,18 @@
 #include "lbm/lattice_solver.hpp"
 
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <type_traits>
 
-#ifdef __AVX512F__
+// Masked vectors for the last cells of a run need AVX-512F and VL (256-bit masked operations).
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#define MLF_LBM_MASKED_TAIL 1
 #include <immintrin.h>
 #endif
 
@@ -34,6 +40,8 @@ inline double wall_value(std::uint8_t mode, double c1, double a, double b, doubl
 // EPYC VM, 32 doubles ahead lifts the empty 128^3 box from ~47 to ~90 MLUPS on one core; 16 to
 // 64 perform alike.
 constexpr int kPrefetch = 32;
+// The same for the link records and copies, in links (a few cache lines).
+constexpr int kPrefetchLinks = 16;
 
 // Distance in doubles between the 19 population arrays. With a plain stride of N cells (N = 128^3
 // = 2^21) all 19 read and 19 write streams of a row start at the same offset modulo 4 KiB, so they
@@ -91,37 +99,39 @@ LatticeSolver::LatticeSolver(const VoxelGeometry& geometry, CollisionModel colli
                 spans_.push_back({row, z, y, x0, x, l0, links_below(row + x)});
             }
         }
-    wall_.reserve(links.size());
-    for (const auto& l : links) {
-        // The closure of boundary.hpp per scheme and link, coefficients as the formulas write them.
-        const double q = l.q;
-        WallLink w{std::int32_t(l.cell % n), l.dir, kWallCopy, 0};
-        if (boundary == BoundaryScheme::CentralLinear && l.behind_is_fluid) {
-            w.mode = kWallCentral;
-            w.c1 = (1 - 2 * q) / (1 + 2 * q);
-        } else if (boundary == BoundaryScheme::Bouzidi && q < 0.5 && l.behind_is_fluid) {
-            w.mode = kWallBouzidiNear;
-            w.c1 = 2 * q;
-        } else if (boundary == BoundaryScheme::Bouzidi && q >= 0.5) {
-            w.mode = kWallBouzidiFar;
-            w.c1 = 2 * q;
-        }
-        wall_.push_back(w);
-    }
-    wall_copy_.assign(2 * links.size(), 0.0);
-    even_slots_.reserve(links.size());
-    odd_slots_.reserve(links.size());
+    // Offsets into f_ of the two slots a sweep touches for link (x_f, i), per parity of the sweep:
+    // B where x_f reads f_i (streamed from x_f - c_i) and writes f_ib*, T where it reads f_ib (the
+    // wall population) and writes f_i*. Even sweep: slots i and ib of x_f; odd sweep: slot ib of
+    // x_f - c_i and slot i of x_f + c_i.
+    if (std::uint64_t(kQ) * std::uint64_t(S) > std::numeric_limits<std::uint32_t>::max())
+        throw SolverError(fmt::format("lattice of {}^3 cells: the boundary-link tables address at most 2^32 "
+                                      "populations (about 600^3 cells); use a smaller box",
+                                      n));
+    for (auto& w : wall_slots_) w.reserve(links.size());
     for (const auto& l : links) {
         const int i = l.dir, o = opposite(i);
         const std::int64_t xf = l.cell;
         const std::int64_t xs = geometry.neighbour(xf, kCx[i], kCy[i], kCz[i]);
         const std::int64_t xb = geometry.neighbour(xf, -kCx[i], -kCy[i], -kCz[i]);
-        // After an even step the post-collision f_j of cell y sits in slot opposite(j) of y; after an
-        // odd step it sits in slot j of y + c_j. The next sweep reads f_ib(x_f) from slot i of x_s
-        // (odd) or from slot ib of x_f (even).
-        even_slots_.push_back({o * S + xf, i * S + xf, o * S + xb, i * S + xs});
-        odd_slots_.push_back({i * S + xs, o * S + xb, i * S + xf, o * S + xf});
+        const std::int32_t x = std::int32_t(xf % n);
+        // The closure of boundary.hpp per scheme and link, coefficients as the formulas write them.
+        const double q = l.q;
+        std::uint8_t mode = kWallCopy;
+        double c1 = 0;
+        if (boundary == BoundaryScheme::CentralLinear && l.behind_is_fluid) {
+            mode = kWallCentral;
+            c1 = (1 - 2 * q) / (1 + 2 * q);
+        } else if (boundary == BoundaryScheme::Bouzidi && q < 0.5 && l.behind_is_fluid) {
+            mode = kWallBouzidiNear;
+            c1 = 2 * q;
+        } else if (boundary == BoundaryScheme::Bouzidi && q >= 0.5) {
+            mode = kWallBouzidiFar;
+            c1 = 2 * q;
+        }
+        wall_slots_[0].push_back({std::uint32_t(i * S + xf), std::uint32_t(o * S + xf), x, mode, c1});
+        wall_slots_[1].push_back({std::uint32_t(o * S + xb), std::uint32_t(i * S + xs), x, mode, c1});
     }
+    wall_copy_.assign(2 * links.size(), 0.0);
 }
 
 namespace {
@@ -166,9 +176,12 @@ concept TwoRate = requires(const Op& op) { op.rate_plus(); };
 // cells of a run are one masked vector with AVX-512 (lanes past the run load the rest state and
 // store nothing), else 4 cells and the remainder cell by cell. Other operators go cell by cell.
 // before(x_end) runs ahead of the cells below x_end, after(x_end) once they are done.
+// Prefetches aim kPrefetch doubles ahead; past x_skip (the end of the run) they skip `gap` cells,
+// the solid cells up to the next run, whose lines the sweep does not need.
 template <class Op, bool Measure, class Before, class After>
-inline void interior_run(const Op& op, double* const* src, double* const* dst, int shift, int x0, int x1, double gx,
-                         double gy, double gz, SweepSums& acc, const Before& before, const After& after) {
+inline void interior_run(const Op& op, double* const* src, double* const* dst, int shift, int x0, int x1, int x_skip,
+                         std::int64_t gap, double gx, double gy, double gz, SweepSums& acc, const Before& before,
+                         const After& after) {
     int x = x0;
     if constexpr (TwoRate<Op>) {
         const double wp = op.rate_plus(), wm = op.rate_minus();
@@ -184,15 +197,17 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
                                                   int count) {
             using V = VecOf<lanes>;
             V F[kQ];  // fully unrolled loops keep F in registers (32 with AVX-512VL)
-#ifdef __AVX512F__
+#ifdef MLF_LBM_MASKED_TAIL
             const __mmask8 mask = __mmask8((1u << count) - 1);
 #endif
+            const std::int64_t ahead = x + kPrefetch < x_skip ? x + kPrefetch : x + kPrefetch + gap;
 #pragma GCC unroll 19
             for (int i = 0; i < kQ; ++i) {
-                __builtin_prefetch(rd[i] + x + kPrefetch);
+                __builtin_prefetch(rd[i] + ahead);
                 if constexpr (Masked) {
-#ifdef __AVX512F__
-                    F[i] = V(_mm512_mask_loadu_pd(_mm512_set1_pd(kW[i]), mask, rd[i] + x));
+#ifdef MLF_LBM_MASKED_TAIL
+                    if constexpr (lanes == 8) F[i] = V(_mm512_mask_loadu_pd(_mm512_set1_pd(kW[i]), mask, rd[i] + x));
+                    else F[i] = V(_mm256_mask_loadu_pd(_mm256_set1_pd(kW[i]), mask, rd[i] + x));
 #endif
                 } else {
                     std::memcpy(&F[i], rd[i] + x, sizeof(V));
@@ -203,8 +218,9 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
 #pragma GCC unroll 19
             for (int i = 0; i < kQ; ++i) {
                 if constexpr (Masked) {
-#ifdef __AVX512F__
-                    _mm512_mask_storeu_pd(wr[i] + x, mask, __m512d(F[i]));
+#ifdef MLF_LBM_MASKED_TAIL
+                    if constexpr (lanes == 8) _mm512_mask_storeu_pd(wr[i] + x, mask, __m512d(F[i]));
+                    else _mm256_mask_storeu_pd(wr[i] + x, mask, __m256d(F[i]));
 #endif
                 } else {
                     std::memcpy(wr[i] + x, &F[i], sizeof(V));
@@ -230,10 +246,11 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
             cells(Eight{}, std::false_type{}, 8);
             after(x);
         }
-#ifdef __AVX512F__
-        if (x < x1) {
+#ifdef MLF_LBM_MASKED_TAIL
+        if (x < x1) {  // 4 lanes cost about half of 8 (two 256-bit halves per 512-bit operation)
             before(x1);
-            cells(Eight{}, std::true_type{}, x1 - x);
+            if (x1 - x <= 4) cells(std::integral_constant<int, 4>{}, std::true_type{}, x1 - x);
+            else cells(Eight{}, std::true_type{}, x1 - x);
             after(x);
         }
 #else
@@ -276,7 +293,7 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     double* const f = f_.data();
     const double gx = g_[0], gy = g_[1], gz = g_[2];
     const std::int64_t S = std::int64_t(spans_.size());
-    const WallLink* const wall = wall_.data();
+    const WallSlots* const slots = wall_slots_[Odd ? 1 : 0].data();
     double* const copy = wall_copy_.data();
     const bool pending = wall_pending_;
     SweepSums tot;
@@ -308,23 +325,21 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
                     }
                 }
             }
-            // The boundary links of the run, in x order: `ahead` = the first whose closure is still
-            // to be written, `behind` = the first whose copies are still to be saved.
+            // The boundary links of the run, in x order: `ahead` = the first whose wall population
+            // is still to be written, `behind` = the first whose copies are still to be saved.
             std::int32_t ahead = sp.link0, behind = sp.link0;
-            // B: where x_f reads f_i and, after its collision, has written f_ib*; T: where it reads f_ib.
-            auto slot_b = [&](const WallLink& w) { return src[w.dir] + (Odd ? wrap(w.x - kCx[w.dir]) : w.x); };
             auto before = [&](int x_end) {
-                for (; ahead < sp.link1 && wall[ahead].x < x_end; ++ahead) {
-                    const WallLink& w = wall[ahead];
-                    double* const T = src[opposite(w.dir)] + (Odd ? wrap(w.x + kCx[w.dir]) : w.x);
-                    if (pending) *T = wall_value(w.mode, w.c1, copy[2 * ahead], *slot_b(w), copy[2 * ahead + 1]);
+                for (; ahead < sp.link1 && slots[ahead].x < x_end; ++ahead) {
+                    const WallSlots& w = slots[ahead];
+                    __builtin_prefetch(slots + ahead + kPrefetchLinks);
+                    __builtin_prefetch(copy + 2 * (ahead + kPrefetchLinks));
+                    if (pending) f[w.t] = wall_value(w.mode, w.c1, copy[2 * ahead], f[w.b], copy[2 * ahead + 1]);
                 }
             };
             auto after = [&](int x_end) {
-                for (; behind < sp.link1 && wall[behind].x < x_end; ++behind) {
-                    const WallLink& w = wall[behind];
-                    copy[2 * behind] = dst[w.dir][Odd ? wrap(w.x + kCx[w.dir]) : w.x];  // f_i*
-                    copy[2 * behind + 1] = *slot_b(w);                                   // f_ib*
+                for (; behind < sp.link1 && slots[behind].x < x_end; ++behind) {
+                    copy[2 * behind] = f[slots[behind].t];      // f_i*(x_f)
+                    copy[2 * behind + 1] = f[slots[behind].b];  // f_ib*(x_f)
                 }
             };
             std::int64_t ro[kQ], wo[kQ];
@@ -346,7 +361,11 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
             const bool last = Odd && x1 == n && x1 > x0;
             if (last) --x1;
             if (first) edge_cell(0);
-            interior_run<Op, Measure>(op, src, dst, Odd ? 1 : 0, x0, x1, gx, gy, gz, acc, before, after);
+            // The next run starts `gap` cells after this one in the frame of this row's streams
+            // (exactly on even steps; on odd steps unless the next row wraps around).
+            const std::int64_t gap =
+                k + 1 < S ? spans_[std::size_t(k + 1)].row + spans_[std::size_t(k + 1)].x0 - sp.row - sp.x1 : 0;
+            interior_run<Op, Measure>(op, src, dst, Odd ? 1 : 0, x0, x1, sp.x1, gap, gx, gy, gz, acc, before, after);
             if (last) edge_cell(n - 1);
         }
         if constexpr (Measure) {
@@ -374,27 +393,26 @@ void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
 void LatticeSolver::materialise(StepMeasure* m) {
     if (!wall_pending_) return;
     wall_pending_ = false;
-    const auto& slots = (steps_ - 1) % 2 == 1 ? odd_slots_ : even_slots_;  // parity of the last sweep
-    double* f = f_.data();
-    const WallLink* const wall = wall_.data();
-    const std::int64_t L = std::int64_t(wall_.size());
+    // The slots of the next sweep, whose parity is that of steps_.
+    const WallSlots* const slots = wall_slots_[steps_ % 2].data();
+    double* const f = f_.data();
+    const double* const copy = wall_copy_.data();
+    const std::int64_t L = std::int64_t(wall_slots_[0].size());
     auto value = [&](std::int64_t k) {
-        const LinkSlots& s = slots[std::size_t(k)];
-        const WallLink& w = wall[k];
-        return wall_value(w.mode, w.c1, f[s.fi_star], f[s.fi_behind], f[s.fib_star]);
+        return wall_value(slots[k].mode, slots[k].c1, copy[2 * k], f[slots[k].b], copy[2 * k + 1]);
     };
     if (!m) {
         // Reads and writes of different links never touch the same slot (lattice_solver.hpp).
 #pragma omp parallel for schedule(static) if (L > kParallelCells / 4)
-        for (std::int64_t k = 0; k < L; ++k) f[slots[std::size_t(k)].write] = value(k);
+        for (std::int64_t k = 0; k < L; ++k) f[slots[k].t] = value(k);
         return;
     }
     const auto& links = geometry_.links();
     m->force.assign(geometry_.spheres(), {0, 0, 0});
     for (std::int64_t k = 0; k < L; ++k) {
-        const double star = f[slots[std::size_t(k)].fi_star];
+        const double star = copy[2 * k];
         const double v = value(k);
-        f[slots[std::size_t(k)].write] = v;
+        f[slots[k].t] = v;
         const int i = links[std::size_t(k)].dir;
         auto& F = m->force[links[std::size_t(k)].sphere];
         F[0] += (star + v) * kCx[i];

@@ -62,16 +62,16 @@ private:
         int z, y, x0, x1;
         std::int32_t link0, link1;  // the boundary links of these cells: wall_[link0, link1)
     };
-    // A boundary link's closure (boundary.hpp) as the sweep evaluates it: a mode and coefficients
-    // precomputed from q, x of the fluid cell in its row, the direction into the solid.
-    struct WallLink {
+    // A boundary link (x_f, i) as a sweep of one parity sees it: x of x_f in its row and the offsets
+    // into f_ of B (where x_f reads f_i and writes f_ib*) and T (where it reads f_ib, the wall
+    // population, and writes f_i*).
+    // With the closure (mode and coefficient c1, lattice_solver.cpp): one record per link and
+    // parity, so a sweep reads one stream of them.
+    struct WallSlots {
+        std::uint32_t b, t;
         std::int32_t x;
-        std::int8_t dir;
         std::uint8_t mode;
         double c1;
-    };
-    struct LinkSlots {
-        std::int64_t fi_star, fib_star, fi_behind, write;  // offsets into f_
     };
     void step(StepMeasure* m);
     template <class Op, bool Odd, bool Measure>
@@ -87,10 +87,11 @@ private:
     HugePageBuffer f_;  // population i of cell c at f_[i * stride_ + c]
     std::int64_t stride_ = 0;
     std::vector<Span> spans_;
-    std::vector<LinkSlots> even_slots_, odd_slots_;
-    std::vector<WallLink> wall_;  // the boundary links in sweep order (= geometry order)
-    std::vector<double> wall_copy_;  // per link: f_i*(x_f), f_ib*(x_f) of the last step
-    bool wall_pending_ = false;   // the wall slots hold f_ib* copies (see the header comment)
+    // The boundary links in geometry order (= sweep order): slots and closure per parity of the
+    // sweep, and f_i*(x_f), f_ib*(x_f) of the last step.
+    std::vector<WallSlots> wall_slots_[2];
+    std::vector<double> wall_copy_;
+    bool wall_pending_ = false;  // the wall slots do not hold the wall populations yet (see above)
     long steps_ = 0;
 };
 

@@ -101,6 +101,10 @@ void add_lbm_commands(CLI::App& app) {
                                  "{:.2f} MLUPS at 304 B/update, ratio {:.2f}\n",
                                  r["bandwidth_gb_s"].get<double>(), b->box, r["mlups"].get<double>(),
                                  r["roofline_mlups"].get<double>(), r["roofline_ratio"].get<double>());
+        for (const auto& p : r["porous_ratios"])
+            std::cout << fmt::format("random phi = 0.3 array: {:.2f} MLUPS per fluid cell ({} thread(s)), porous_ratio {:.2f}\n",
+                                     p["porous_mlups_per_fluid_cell"].get<double>(), p["threads"].get<int>(),
+                                     p["porous_ratio"].get<double>());
     });
 }
 
