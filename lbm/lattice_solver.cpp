@@ -281,11 +281,12 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
 // (interior_run); only cells at x = 0 and x = n-1 (whose neighbours wrap) take the scalar path.
 // Even step: read slot i of the cell, write slot opposite(i) of the cell. Odd step: read slot
 // opposite(i) of x - c_i, write slot i of x + c_i. Different cells never touch the same slot, so
-// the loop carries no dependence. The boundary links of a run (lattice_solver.hpp): before its
-// cells, the closure from a (slot A), b (slot B, what x_f streams in as f_i) and t (slot T, the
-// saved copy of f_ib*) goes to T, which x_f then streams in as f_ib; after its cells, the new
-// f_ib* (which the collision of x_f left in B) is copied to A, the slot T of the next step. A and
-// T are the slots of the wall, B the cell's own: no other cell reads or writes them this step.
+// the loop carries no dependence. The boundary links of a run (lattice_solver.hpp), one vector
+// of cells ahead: the closure from the saved f_i*(x_f), f_ib*(x_f) and b (slot B, what x_f
+// streams in as f_i) goes to slot T, which x_f then streams in as f_ib. After the cells, the
+// collision of x_f has left the new f_i* in T and the new f_ib* in B (the AA pattern reads and
+// writes the same slots), which the sweep saves for the next step. Only x_f reads or writes B
+// and T in a sweep, so the links need no ordering beyond their own cell's.
 template <class Op, bool Odd, bool Measure>
 void LatticeSolver::sweep(const Op& op, StepMeasure* m) {
     const int n = geometry_.n();

@@ -3,22 +3,23 @@
 // fluid cells only (Guo forcing inside the collision).
 //
 // Memory: one array of 19 doubles per cell in structure-of-arrays order (f[i*N + cell]) plus one
-// byte of solid flag: 153 B per cell (a 256^3 box is 2.57e9 B = 2.4 GiB), plus 24 B per run of
-// fluid cells along x and 32 B + 32 B per boundary link (geometry and slot tables). Propagation is in place with the
+// byte of solid flag: 153 B per cell (a 256^3 box is 2.57e9 B = 2.4 GiB), plus 32 B per run of
+// fluid cells along x and 88 B per boundary link (24 B of geometry, 2 x 24 B of slots and closure
+// for the two parities, 16 B of copies). Offsets into f are 32-bit (boxes up to ~600^3 cells).
+// Propagation is in place with the
 // AA pattern (Bailey, Myre, Walsh, Lilja & Saar 2009, ICPP): even steps read and write a cell's
 // own slots (post-collision f_i stored in slot opposite(i)), odd steps read from and write to the
 // neighbours, so one update moves 19 reads + 19 writes = 304 B and needs no second array.
 // Stream, collide and the sphere boundaries are one sweep over the runs of fluid cells. The
-// boundary closure of a link (x_f, i) (boundary.hpp) needs f_i*(x_f), f_ib*(x_f) and
-// f_i*(x_f - c_i) of the previous step; the last one is what x_f streams in anyway, and the other
-// two sit in slots that no other cell touches in the next step: f_i*(x_f) where the AA pattern
-// puts it, f_ib*(x_f) in a copy the sweep writes, after its collision, into the slot x_f reads
-// f_ib from next (a slot of the solid neighbour or a free slot of x_f). So the sweep, before the
-// cells of a run, evaluates the closure of their links into the slots they are about to read,
-// and after the run saves their f_ib* copies: all while the run's data are in cache. Between
-// steps the wall slots therefore hold those copies ("pending"), not the wall populations;
-// add_mass and the measured steps first write the wall populations ("materialise", the same
-// closure as a pass over the links), which also sums the momentum exchange.
+// closure of a boundary link (x_f, i) (boundary.hpp) needs f_i*(x_f), f_ib*(x_f) and
+// f_i*(x_f - c_i) of the previous step; the last one is what x_f streams in anyway, the other two
+// the sweep saved, right after the collision of x_f, in a per-link array read and written in
+// link order (= sweep order). So the sweep, one vector of cells ahead, writes the closure into the
+// wall slot x_f is about to read f_ib from (a slot of the solid neighbour or a free slot of x_f),
+// and after the cells saves their two copies: all while the run's data are in cache, the link
+// data as sequential streams. Between steps the wall slots therefore do not hold the wall
+// populations yet ("pending"); add_mass and the measured steps first write them ("materialise":
+// the same closure as a pass over the links), which also sums the momentum exchange.
 #include <array>
 #include <cstdint>
 #include <vector>
