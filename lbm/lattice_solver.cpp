@@ -244,7 +244,6 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
         while (x + 8 <= x1) {
             before(x + 16);  // one vector ahead: its stores settle before the loads
             cells(Eight{}, std::false_type{}, 8);
-            after(x);
         }
 #ifdef MLF_LBM_MASKED_TAIL
         if (x < x1) {  // 4 lanes cost about half of 8 (two 256-bit halves per 512-bit operation)
@@ -270,8 +269,8 @@ inline void interior_run(const Op& op, double* const* src, double* const* dst, i
         before(x + 1);
         update_cell<Op, Measure>(op, src, dst, ro, wo, gx, gy, gz, acc.sx, acc.sy, acc.sz, acc.rs, acc.u2m, acc.rmin,
                                  acc.rmax);
-        after(x + 1);
     }
+    after(x1);  // the run's data are still in L1
 }
 }  // namespace
 
