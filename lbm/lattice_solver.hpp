@@ -3,14 +3,23 @@
 // fluid cells only (Guo forcing inside the collision).
 //
 // Memory: one array of 19 doubles per cell in structure-of-arrays order (f[i*N + cell]) plus one
-// byte of solid flag: 153 B per cell (a 256^3 box is 2.57e9 B = 2.4 GiB), plus 24 B per run of
-// fluid cells along x and 32 B + 32 B per boundary link (geometry and slot tables). Propagation is in place with the
+// byte of solid flag: 153 B per cell (a 256^3 box is 2.57e9 B = 2.4 GiB), plus 32 B per run of
+// fluid cells along x and 88 B per boundary link (24 B of geometry, 2 x 24 B of slots and closure
+// for the two parities, 16 B of copies). Offsets into f are 32-bit (boxes up to ~600^3 cells).
+// Propagation is in place with the
 // AA pattern (Bailey, Myre, Walsh, Lilja & Saar 2009, ICPP): even steps read and write a cell's
 // own slots (post-collision f_i stored in slot opposite(i)), odd steps read from and write to the
 // neighbours, so one update moves 19 reads + 19 writes = 304 B and needs no second array.
-// Stream and collide are one fused sweep over the cells; sphere boundaries are a second pass over
-// the boundary links only, which writes the populations coming out of the wall into the slots the
-// next sweep reads and sums the momentum exchange (see boundary.hpp).
+// Stream, collide and the sphere boundaries are one sweep over the runs of fluid cells. The
+// closure of a boundary link (x_f, i) (boundary.hpp) needs f_i*(x_f), f_ib*(x_f) and
+// f_i*(x_f - c_i) of the previous step; the last one is what x_f streams in anyway, the other two
+// the sweep saved, right after the collision of x_f, in a per-link array read and written in
+// link order (= sweep order). So the sweep, one vector of cells ahead, writes the closure into the
+// wall slot x_f is about to read f_ib from (a slot of the solid neighbour or a free slot of x_f),
+// and after the cells saves their two copies: all while the run's data are in cache, the link
+// data as sequential streams. Between steps the wall slots therefore do not hold the wall
+// populations yet ("pending"); add_mass and the measured steps first write them ("materialise":
+// the same closure as a pass over the links), which also sums the momentum exchange.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -52,14 +61,25 @@ private:
     struct Span {  // fluid cells x0 <= x < x1 of row (y, z); row = index of (0, y, z)
         std::int64_t row;
         int z, y, x0, x1;
+        std::int32_t link0, link1;  // the boundary links of these cells: wall_[link0, link1)
     };
-    struct LinkSlots {
-        std::int64_t fi_star, fib_star, fi_behind, write;  // offsets into f_
+    // A boundary link (x_f, i) as a sweep of one parity sees it: x of x_f in its row and the offsets
+    // into f_ of B (where x_f reads f_i and writes f_ib*) and T (where it reads f_ib, the wall
+    // population, and writes f_i*).
+    // With the closure (mode and coefficient c1, lattice_solver.cpp): one record per link and
+    // parity, so a sweep reads one stream of them.
+    struct WallSlots {
+        std::uint32_t b, t;
+        std::int32_t x;
+        std::uint8_t mode;
+        double c1;
     };
     void step(StepMeasure* m);
     template <class Op, bool Odd, bool Measure>
     void sweep(const Op& op, StepMeasure* m);
-    void boundary_pass(bool after_odd, StepMeasure* m);
+    // Writes the wall populations of the last step into the slots the next sweep reads (and, with
+    // m, the momentum exchange per sphere): the pending state becomes the plain AA state.
+    void materialise(StepMeasure* m);
 
     const VoxelGeometry& geometry_;
     CollisionModel collision_;
@@ -68,7 +88,11 @@ private:
     HugePageBuffer f_;  // population i of cell c at f_[i * stride_ + c]
     std::int64_t stride_ = 0;
     std::vector<Span> spans_;
-    std::vector<LinkSlots> even_slots_, odd_slots_;
+    // The boundary links in geometry order (= sweep order): slots and closure per parity of the
+    // sweep, and f_i*(x_f), f_ib*(x_f) of the last step.
+    std::vector<WallSlots> wall_slots_[2];
+    std::vector<double> wall_copy_;
+    bool wall_pending_ = false;  // the wall slots do not hold the wall populations yet (see above)
     long steps_ = 0;
 };
 
