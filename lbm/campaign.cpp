@@ -1,5 +1,7 @@
 #include "lbm/campaign.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -14,14 +16,17 @@
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/progress.hpp"
+#include "core/strings.hpp"
+#include "core/timer.hpp"
 #include "lbm/boundary.hpp"
 #include "lbm/collision.hpp"
 
 namespace mlf::lbm {
 
 namespace {
-const std::vector<std::string> kColumns{"phi", "re", "F_d", "F_t", "F_d_stderr", "realisations", "d",
-                                        "tau", "steps", "converged", "wall_s", "re_target", "box"};
+const std::vector<std::string> kColumns{"phi",   "re",        "F_d",    "F_t",        "F_d_stderr", "F_d_disc",
+                                        "realisations", "d", "tau", "steps", "converged", "wall_s",
+                                        "re_target", "box", "d_fine", "F_d_coarse", "F_d_fine"};
 
 std::string check_arrays(const CaseValue& v) {
     for (const auto& a : std::get<std::vector<std::string>>(v)) try {
@@ -44,8 +49,8 @@ std::string check_registry_name(const CaseValue& v, bool collision) {
 
 void add_lbm_schema(CaseSchema& schema) {
     TableSpec& t = schema.table("lbm", "LBM drag campaign on fixed sphere arrays -> drag table");
-    t.key("arrays", ValueType::StringList, "array kinds: sc, bcc, fcc, random")
-        .default_value(std::vector<std::string>{"sc"})
+    t.key("arrays", ValueType::StringList, "array kinds: random (the microstructure of a bed), sc, bcc, fcc (validation)")
+        .default_value(std::vector<std::string>{"random"})
         .check(check_arrays);
     // Not required: in a [workflow] case with a [dpm] table the pipeline derives it from the DPM
     // scene (workflows/scene_sizing.hpp); campaign_settings_from_case insists on it otherwise.
@@ -57,7 +62,37 @@ void add_lbm_schema(CaseSchema& schema) {
         .min(0.0)
         .max(2000.0);
     t.key("d", ValueType::RealList, "resolutions: cells per sphere diameter").default_value(std::vector<double>{16.0}).min(4.0).max(512.0);
-    t.key("realisations", ValueType::Integer, "random configurations per point").default_value(std::int64_t{1}).min(1).max(1000);
+    t.key("re_limit", ValueType::RealList,
+          "per phi (one value each): only Re up to this runs at that phi, and this Re itself (a table shaped "
+          "like the drag it serves; the pipeline sizes it from the DPM scene)")
+        .min(0.0)
+        .max(2000.0);
+    t.key("realisations", ValueType::Integer, "random configurations per point (at least)").default_value(std::int64_t{1}).min(1).max(1000);
+    t.key("max_realisations", ValueType::Integer,
+          "random arrays: more configurations, up to this, until the standard error reaches stderr_goal")
+        .default_value(std::int64_t{1})
+        .min(1)
+        .max(1000);
+    t.key("stderr_goal", ValueType::Real, "relative standard error of F_d at which a point stops adding configurations")
+        .default_value(0.02)
+        .min(0.0)
+        .max(1.0);
+    t.key("resolution_ratio", ValueType::Real,
+          "fine/coarse cells per diameter of a resolution pair per phi (Richardson-extrapolated F_d and its "
+          "discretisation error F_d_disc); 0: one resolution")
+        .default_value(0.0)
+        .min(0.0)
+        .max(3.0);
+    t.key("pair_realisations", ValueType::Integer, "configurations of a point also run at the fine resolution")
+        .default_value(std::int64_t{2})
+        .min(1)
+        .max(100);
+    t.key("budget_s", ValueType::Real,
+          "wall-time budget of the campaign: configurations beyond `realisations` stop when a point's share is "
+          "spent (0: none)")
+        .units("s")
+        .default_value(0.0)
+        .min(0.0);
     t.key("spheres", ValueType::Integer, "spheres in a random array").default_value(std::int64_t{32}).min(1).max(4096);
     t.key("unit_cells", ValueType::Integer, "unit cells per side of an ordered array").default_value(std::int64_t{1}).min(1).max(16);
     t.key("seed", ValueType::Integer, "random seed (realisation k uses seed + k)").default_value(std::int64_t{1}).min(0);
@@ -114,23 +149,79 @@ CampaignSettings campaign_settings_from_case(const CaseTable& c) {
     b.particle_diameter = c.real("particle_diameter");
     s.table = c.string("table");
     s.auto_d = c.boolean("auto_d");
+    if (c.has("re_limit")) s.re_limit = c.reals("re_limit");
+    s.max_realisations = std::max(b.realisations, int(c.integer("max_realisations")));
+    s.stderr_goal = c.real("stderr_goal");
+    s.resolution_ratio = c.real("resolution_ratio");
+    s.pair_realisations = int(c.integer("pair_realisations"));
+    s.budget_s = c.real("budget_s");
+    const std::string where = c.path().empty() ? "lbm" : c.path();
+    if (!s.re_limit.empty() && s.re_limit.size() != s.phi.size())
+        throw InputError(fmt::format("{}: re_limit has {} values, phi {}; give one Re limit per phi", where,
+                                     s.re_limit.size(), s.phi.size()));
+    if (s.resolution_ratio != 0.0 && !(s.resolution_ratio >= 1.2))
+        throw InputError(fmt::format("{}: resolution_ratio = {} must be 0 (no pair) or at least 1.2 (a pair closer "
+                                     "than that extrapolates noise)",
+                                     where, s.resolution_ratio));
+    if (s.resolution_ratio > 0 && s.d.size() != 1)
+        throw InputError(fmt::format("{}: with resolution_ratio, d takes one value (the smallest coarse resolution), "
+                                     "not {}",
+                                     where, s.d.size()));
     // Size every point now, so a bad combination fails before any work starts.
-    for (const auto& a : s.arrays)
-        for (double phi : s.phi)
-            for (double re : s.re)
-                for (double d : s.d) {
-                    DragPointSpec p = b;
-                    p.kind = array_kind_from_name(a);
-                    p.phi = phi;
-                    p.re = re;
-                    p.d = d;
-                    try {
-                        size_drag_point(p);
-                    } catch (const InputError& e) {
-                        throw InputError(fmt::format("{}: point {} phi={} Re={} d={}: {}", c.path(), a, phi, re, d, e.what()));
-                    }
-                }
+    for (const auto& pt : campaign_points(s))
+        for (double d : {pt.d, pt.d_fine}) {
+            if (d == 0) continue;
+            DragPointSpec p = b;
+            p.kind = array_kind_from_name(pt.array);
+            p.phi = pt.phi;
+            p.re = pt.re;
+            p.d = d;
+            try {
+                size_drag_point(p);
+            } catch (const InputError& e) {
+                throw InputError(fmt::format("{}: point {} phi={} Re={} d={}: {}", where, pt.array, pt.phi, pt.re, d,
+                                             e.what()));
+            }
+        }
     return s;
+}
+
+Richardson richardson(double f_coarse, double f_fine, double d_coarse, double d_fine, double order) {
+    const double rp = std::pow(d_fine / d_coarse, order);
+    Richardson r;
+    r.correction = (f_fine - f_coarse) * rp / (rp - 1.0);
+    r.value = f_coarse + r.correction;
+    r.disc = std::abs(r.correction) / rp;
+    return r;
+}
+
+std::vector<CampaignPoint> campaign_points(const CampaignSettings& s) {
+    std::vector<CampaignPoint> out;
+    for (const auto& a : s.arrays)
+        for (std::size_t j = 0; j < s.phi.size(); ++j) {
+            std::vector<double> re;
+            for (double x : s.re)
+                if (s.re_limit.empty() || x <= s.re_limit[j]) re.push_back(x);
+            if (!s.re_limit.empty() && std::find(re.begin(), re.end(), s.re_limit[j]) == re.end())
+                re.push_back(s.re_limit[j]);
+            std::sort(re.begin(), re.end());
+            if (s.resolution_ratio > 0) {
+                // One pair per phi: the coarse d is stable at the largest Re of this phi.
+                double d = s.d.front();
+                DragPointSpec p = s.base;
+                p.kind = array_kind_from_name(a);
+                p.phi = s.phi[j];
+                for (double x : re) {
+                    p.re = x;
+                    d = std::max(d, std::ceil(stable_resolution(p)));
+                }
+                for (double x : re) out.push_back({a, s.phi[j], x, d, std::round(s.resolution_ratio * d)});
+            } else {
+                for (double x : re)
+                    for (double d : s.d) out.push_back({a, s.phi[j], x, d, 0.0});
+            }
+        }
+    return out;
 }
 
 namespace {
@@ -147,7 +238,7 @@ void write_tables(const nlohmann::json& rows, const CampaignSettings& s, Manifes
     for (const auto& r : rows) {
         std::vector<std::string> row{r["array"].get<std::string>()};
         for (std::size_t k = 0; k < kColumns.size(); ++k) {
-            const double v = r[kColumns[k]].get<double>();
+            const double v = r.value(kColumns[k], 0.0);
             cols[k].push_back(v);
             row.push_back(fmt::format("{:.10g}", v));
         }
@@ -160,7 +251,7 @@ void write_tables(const nlohmann::json& rows, const CampaignSettings& s, Manifes
         Hdf5File h = Hdf5File::create(tmp);
         for (std::size_t k = 0; k < kColumns.size(); ++k)
             h.write("/" + kColumns[k], std::span<const double>(cols[k]), Shape{cols[k].size()},
-                    kColumns[k] == "wall_s" ? "s" : (kColumns[k] == "d" || kColumns[k] == "box" ? "cells" : "1"));
+                    kColumns[k] == "wall_s" ? "s" : (kColumns[k] == "d" || kColumns[k] == "d_fine" || kColumns[k] == "box" ? "cells" : "1"));
         h.set_attribute("/", "array", arrays);
         h.set_attribute("/", "convention", "F_d = f_d/(3 pi mu d U_s), F_t = F_d/(1-phi), Re = rho d U_s/mu");
         h.close();
@@ -169,7 +260,122 @@ void write_tables(const nlohmann::json& rows, const CampaignSettings& s, Manifes
 }
 }  // namespace
 
+namespace {
+double mean(const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / double(v.size());
+}
+// Sample variance of the values (0 for fewer than two).
+double variance(const std::vector<double>& v) {
+    if (v.size() < 2) return 0.0;
+    const double m = mean(v);
+    double sum = 0;
+    for (double x : v) sum += (x - m) * (x - m);
+    return sum / double(v.size() - 1);
+}
+
+// The same spheres at another resolution: centres and diameter scale with the box, so phi and
+// every gap in diameters are unchanged.
+SphereArray rescaled(const SphereArray& a, const LatticeSizing& z) {
+    SphereArray b = a;
+    const double f = double(z.box) / a.box;
+    b.box = z.box;
+    b.diameter = z.diameter;
+    for (auto& c : b.centres)
+        for (double& x : c) x *= f;
+    return b;
+}
+
+struct PointResult {
+    DragResult coarse;
+    std::vector<double> F_coarse, correction, F_fine;
+    double d_coarse = 0, d_fine = 0;  // lattice diameters
+    double F_d = 0, F_d_stderr = 0, F_d_disc = 0, F_d_fine = 0;
+    bool budget_short = false;
+};
+
+// Runs the configurations of one point (and their fine twins) and combines them (campaign.hpp).
+PointResult run_point(const CampaignPoint& pt, const CampaignSettings& s, double share_s) {
+    Timer timer;
+    PointResult out;
+    DragPointSpec p = s.base;
+    p.kind = array_kind_from_name(pt.array);
+    p.phi = pt.phi;
+    p.re = pt.re;
+    p.d = pt.d;
+    const bool random = p.kind == ArrayKind::Random;
+    const int k_min = random ? p.realisations : 1, k_max = random ? std::max(k_min, s.max_realisations) : 1;
+    p.realisations = 1;
+    const LatticeSizing z = size_drag_point(p);
+    DragPointSpec pf = p;
+    pf.d = pt.d_fine;
+    const bool pair = pt.d_fine > 0;
+    const LatticeSizing zf = pair ? size_drag_point(pf) : LatticeSizing{};
+    out.d_coarse = z.diameter;
+    out.d_fine = zf.diameter;
+    DragResult& r = out.coarse;
+    r.spec = p;
+    r.sizing = z;
+    r.converged = true;
+    spdlog::info("lbm: {} phi={} Re={} d={:.3f}{} box={}^3 spheres={} tau={:.5f} U_s={:.3g} Ma~{:.3f}", pt.array, p.phi,
+                 p.re, z.diameter, pair ? fmt::format(" (fine {:.3f}, box {}^3)", zf.diameter, zf.box) : std::string(),
+                 z.box, z.spheres, z.tau, z.u_target, z.mach_estimate);
+    const auto relative_stderr = [&] {
+        const double K = double(out.F_coarse.size()), m = mean(out.F_coarse) + mean(out.correction);
+        double var = variance(out.F_coarse) / K;
+        if (out.correction.size() >= 2) var += variance(out.correction) / double(out.correction.size());
+        return std::sqrt(var) / m;
+    };
+    const auto run_one = [&](const DragPointSpec& spec, const LatticeSizing& sz, const SphereArray& array) {
+        RealisationResult rr = run_realisation(spec, sz, array);
+        if (!rr.converged && !spec.allow_unconverged)
+            throw SolverError(fmt::format("LBM drag did not reach steady state in {} steps (relative change of F_d "
+                                          "above {} per {} steps): raise max_steps or tau, or allow unconverged results",
+                                          spec.max_steps, spec.tolerance, spec.check_interval));
+        r.converged = r.converged && rr.converged;
+        r.steps += rr.steps;
+        return rr;
+    };
+    for (int k = 0; k < k_max; ++k) {
+        if (k >= std::max(k_min, 2) && relative_stderr() <= s.stderr_goal) break;
+        if (k >= k_min && share_s > 0 && timer.seconds() > share_s) {
+            out.budget_short = true;
+            break;
+        }
+        const SphereArray array = make_array(p, z, k);
+        const RealisationResult rc = run_one(p, z, array);
+        r.realisations.push_back(rc);
+        out.F_coarse.push_back(rc.F_d);
+        if (pair && k < s.pair_realisations) {
+            const RealisationResult rf = run_one(pf, zf, rescaled(array, zf));
+            out.F_fine.push_back(rf.F_d);
+            out.correction.push_back(richardson(rc.F_d, rf.F_d, z.diameter, zf.diameter).correction);
+            spdlog::info("lbm: configuration {}: F_d = {:.6g} (d {:.2f}), {:.6g} (d {:.2f}); {:.1f}+{:.1f} s", k, rc.F_d,
+                         z.diameter, rf.F_d, zf.diameter, rc.wall_s, rf.wall_s);
+        } else {
+            spdlog::info("lbm: configuration {}: F_d = {:.6g} Re = {:.4g}, {} steps, {:.1f} s", k, rc.F_d, rc.re,
+                         rc.steps, rc.wall_s);
+        }
+    }
+    double re_sum = 0;
+    for (const auto& x : r.realisations) re_sum += x.re;
+    r.re = re_sum / double(r.realisations.size());
+    r.F_d = mean(out.F_coarse);
+    const double rp = pair ? std::pow(zf.diameter / z.diameter, 2.0) : 1.0;
+    out.F_d = r.F_d + mean(out.correction);
+    out.F_d_disc = pair ? std::abs(mean(out.correction)) / rp : 0.0;
+    out.F_d_fine = pair ? out.F_d - mean(out.correction) / rp : 0.0;
+    out.F_d_stderr = out.F_coarse.size() >= 2 ? relative_stderr() * out.F_d : 0.0;
+    r.F_d_stderr = std::sqrt(variance(out.F_coarse) / double(out.F_coarse.size()));
+    r.F_t = r.F_d / (1.0 - p.phi);
+    r.wall_s = timer.seconds();
+    return out;
+}
+}  // namespace
+
 void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
+    Timer clock;
     const auto checkpoint = m.path("lbm_checkpoint.json");
     nlohmann::json rows = nlohmann::json::array();
     if (resume && std::filesystem::exists(checkpoint)) {
@@ -180,38 +386,79 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
         spdlog::info("lbm: resuming with {} points done", rows.size());
     }
     std::set<std::string> done;
-    for (const auto& r : rows) done.insert(r["key"].get<std::string>());
-    const double total = double(s.arrays.size() * s.phi.size() * s.re.size() * s.d.size());
-    Progress progress("lbm campaign", total, "points");
-    int index = 0;
-    for (const auto& a : s.arrays)
-        for (double phi : s.phi)
-            for (double re : s.re)
-                for (double d : s.d) {
-                    progress.update(index++);
-                    const std::string key = point_key(a, phi, re, d);
-                    if (done.count(key)) continue;
-                    DragPointSpec p = s.base;
-                    p.kind = array_kind_from_name(a);
-                    p.phi = phi;
-                    p.re = re;
-                    p.d = d;
-                    if (s.auto_d && stable_resolution(p) > d) {
-                        p.d = std::ceil(stable_resolution(p));
-                        m.add_warning(fmt::format("lbm: point {}: d raised from {} to {} so that tau - 1/2 >= {} "
-                                                  "(stability at Re = {}; [lbm] auto_d = false keeps d)",
-                                                  key, d, p.d, kStableTauMargin, re));
-                    }
-                    const DragResult r = run_drag_point(p);
-                    if (!r.converged) m.add_warning(fmt::format("lbm: point {} did not reach steady state", key));
-                    rows.push_back({{"key", key}, {"array", a}, {"phi", phi}, {"re", r.re}, {"re_target", re},
-                                    {"F_d", r.F_d}, {"F_t", r.F_t}, {"F_d_stderr", r.F_d_stderr},
-                                    {"realisations", double(r.realisations.size())}, {"d", p.d}, {"tau", r.sizing.tau},
-                                    {"steps", double(r.steps)}, {"converged", r.converged ? 1.0 : 0.0},
-                                    {"wall_s", r.wall_s}, {"box", double(r.sizing.box)}, {"detail", r.to_json()}});
-                    write_file_atomic(checkpoint, rows.dump(1) + "\n");
-                }
+    double spent_before = 0;
+    for (const auto& r : rows) done.insert(r["key"].get<std::string>()), spent_before += r.value("wall_s", 0.0);
+    const auto points = campaign_points(s);
+    Progress progress("lbm campaign", double(points.size()), "points");
+    std::vector<std::string> short_points;
+    for (std::size_t index = 0; index < points.size(); ++index) {
+        progress.update(double(index));
+        CampaignPoint pt = points[index];
+        const std::string key = point_key(pt.array, pt.phi, pt.re, pt.d);
+        if (done.count(key)) continue;
+        DragPointSpec p = s.base;
+        p.kind = array_kind_from_name(pt.array);
+        p.phi = pt.phi;
+        p.re = pt.re;
+        if (pt.d_fine == 0 && s.auto_d && stable_resolution(p) > pt.d) {
+            const double d = std::ceil(stable_resolution(p));
+            m.add_warning(fmt::format("lbm: point {}: d raised from {} to {} so that tau - 1/2 >= {} "
+                                      "(stability at Re = {}; [lbm] auto_d = false keeps d)",
+                                      key, pt.d, d, kStableTauMargin, pt.re));
+            pt.d = d;
+        }
+        // The remaining budget shared by the remaining points.
+        const double left = s.budget_s - spent_before - clock.seconds();
+        const double share = s.budget_s > 0 ? std::max(0.0, left) / double(points.size() - index) : 0.0;
+        PointResult r;
+        try {
+            r = run_point(pt, s, share);
+        } catch (const SolverError& e) {
+            // Dense arrays at finite Re need a wider margin than stable_resolution's: one retry
+            // at 1.5 times the resolution before giving up.
+            if (!s.auto_d || pt.re == 0) throw;
+            CampaignPoint retry = pt;
+            retry.d = std::ceil(1.5 * pt.d);
+            if (retry.d_fine > 0) retry.d_fine = std::round(s.resolution_ratio * retry.d);
+            m.add_warning(fmt::format("lbm: point {}: {}; rerun at d = {} ([lbm] auto_d = false stops instead)", key,
+                                      e.what(), retry.d));
+            pt = retry;
+            r = run_point(pt, s, share);
+        }
+        const DragResult& c = r.coarse;
+        if (!c.converged) m.add_warning(fmt::format("lbm: point {} did not reach steady state", key));
+        const bool random = p.kind == ArrayKind::Random;
+        if (random && c.realisations.size() >= 2 && r.F_d_stderr > s.stderr_goal * r.F_d * (1 + 1e-9)) {
+            short_points.push_back(fmt::format("{} phi={} Re={}: {:.1f} % with {}", pt.array, pt.phi, pt.re,
+                                               100 * r.F_d_stderr / r.F_d, c.realisations.size()));
+        }
+        rows.push_back({{"key", key}, {"array", pt.array}, {"phi", pt.phi}, {"re", c.re}, {"re_target", pt.re},
+                        {"F_d", r.F_d}, {"F_t", r.F_d / (1.0 - pt.phi)}, {"F_d_stderr", r.F_d_stderr},
+                        {"F_d_disc", r.F_d_disc}, {"realisations", double(c.realisations.size())}, {"d", pt.d},
+                        {"d_fine", pt.d_fine}, {"F_d_coarse", c.F_d}, {"F_d_fine", r.F_d_fine},
+                        {"tau", c.sizing.tau}, {"steps", double(c.steps)}, {"converged", c.converged ? 1.0 : 0.0},
+                        {"wall_s", c.wall_s}, {"box", double(c.sizing.box)},
+                        {"detail", c.to_json()},
+                        {"pair", {{"d_coarse_lattice", r.d_coarse}, {"d_fine_lattice", r.d_fine},
+                                  {"F_d_coarse", r.F_coarse}, {"F_d_fine", r.F_fine}, {"correction", r.correction},
+                                  {"budget_short", r.budget_short}}}});
+        write_file_atomic(checkpoint, rows.dump(1) + "\n");
+    }
     progress.finish();
+    const double spent = spent_before + clock.seconds();
+    if (!short_points.empty())
+        m.add_warning(fmt::format("lbm: {} point(s) above the standard-error goal of {:.3g} %{}: {}; raise [lbm] "
+                                  "max_realisations{}",
+                                  short_points.size(), 100 * s.stderr_goal,
+                                  s.budget_s > 0 ? fmt::format(" within the budget of {:.0f} s", s.budget_s) : "",
+                                  join(short_points, "; "), s.budget_s > 0 ? " or the budget ([workflow] lbm_budget_s)" : ""));
+    if (s.budget_s > 0 && spent > 1.1 * s.budget_s)
+        m.add_warning(fmt::format("lbm: the campaign took {:.0f} s, over its budget of {:.0f} s (the minimum of {} "
+                                  "configuration(s) per point and the resolution pairs run regardless)",
+                                  spent, s.budget_s, s.base.realisations));
+    m.set_derived("lbm_campaign", {{"points", points.size()}, {"wall_s", spent}, {"budget_s", s.budget_s},
+                                   {"stderr_goal", s.stderr_goal}, {"resolution_ratio", s.resolution_ratio},
+                                   {"points_above_stderr_goal", short_points.size()}});
     write_tables(rows, s, m);
     m.add_file("lbm_checkpoint.json", "per-point results with every derived lattice quantity");
     nlohmann::json derived = nlohmann::json::array();
