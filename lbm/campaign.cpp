@@ -293,6 +293,7 @@ struct PointResult {
     double d_coarse = 0, d_fine = 0;  // lattice diameters
     double F_d = 0, F_d_stderr = 0, F_d_disc = 0, F_d_fine = 0;
     bool budget_short = false;
+    std::string failed_extra;  // why a configuration beyond the minimum failed ("" if none did)
 };
 
 // Runs the configurations of one point (and their fine twins) and combines them (campaign.hpp).
@@ -344,7 +345,16 @@ PointResult run_point(const CampaignPoint& pt, const CampaignSettings& s, double
             break;
         }
         const SphereArray array = make_array(p, z, k);
-        const RealisationResult rc = run_one(p, z, array);
+        RealisationResult rc;
+        try {
+            rc = run_one(p, z, array);
+        } catch (const SolverError& e) {
+            // A configuration beyond the minimum that fails ends the sampling of this point;
+            // the ones measured stand (and the warning says so).
+            if (k < k_min) throw;
+            out.failed_extra = e.what();
+            break;
+        }
         r.realisations.push_back(rc);
         out.F_coarse.push_back(rc.F_d);
         if (pair && k < s.pair_realisations) {
@@ -414,18 +424,30 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
         try {
             r = run_point(pt, s, share);
         } catch (const SolverError& e) {
-            // Dense arrays at finite Re need a wider margin than stable_resolution's: one retry
-            // at 1.5 times the resolution before giving up.
+            // In the narrow gaps of dense random arrays the peak speed exceeds the sizing's
+            // 3 U_s/(1 - phi) estimate: one retry at half the Mach limit, with d raised where
+            // the stable margin then needs it, before giving up.
             if (!s.auto_d || pt.re == 0) throw;
+            CampaignSettings half = s;
+            half.base.mach_max = 0.5 * s.base.mach_max;
+            DragPointSpec q = half.base;
+            q.kind = p.kind;
+            q.phi = pt.phi;
+            q.re = pt.re;
             CampaignPoint retry = pt;
-            retry.d = std::ceil(1.5 * pt.d);
+            retry.d = std::max(pt.d, std::ceil(stable_resolution(q)));
             if (retry.d_fine > 0) retry.d_fine = std::round(s.resolution_ratio * retry.d);
-            m.add_warning(fmt::format("lbm: point {}: {}; rerun at d = {} ([lbm] auto_d = false stops instead)", key,
-                                      e.what(), retry.d));
+            m.add_warning(fmt::format("lbm: point {}: {}; rerun at the Mach limit {} and d = {} ([lbm] auto_d = false "
+                                      "stops instead)",
+                                      key, e.what(), half.base.mach_max, retry.d));
             pt = retry;
-            r = run_point(pt, s, share);
+            r = run_point(pt, half, share);
         }
         const DragResult& c = r.coarse;
+        if (!r.failed_extra.empty())
+            m.add_warning(fmt::format("lbm: point {}: configuration {} failed ({}); the point keeps its {} measured "
+                                      "configuration(s)",
+                                      key, c.realisations.size(), r.failed_extra, c.realisations.size()));
         if (!c.converged) m.add_warning(fmt::format("lbm: point {} did not reach steady state", key));
         const bool random = p.kind == ArrayKind::Random;
         if (random && c.realisations.size() >= 2 && r.F_d_stderr > s.stderr_goal * r.F_d * (1 + 1e-9)) {

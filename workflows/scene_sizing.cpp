@@ -123,8 +123,11 @@ std::filesystem::path first_pass(const CaseTable& dpm_table, dpm::DpmScene scene
     scene.checkpoint_interval = 0;
     if (scene.average_start >= scene.end_time) scene.average_start = 0.5 * scene.end_time;
     const auto dir = m.run_dir() / "sizing_pass";
-    const std::string hash =
-        hash_json({{"dpm", to_json(dpm_table)}, {"end_time", scene.end_time}, {"law", scene.drag}});
+    // What the pass ran: the [dpm] table with the pass's own end time (a longer DPM run alone does
+    // not change the pass), and the stand-in law.
+    CaseTable ran = dpm_table;
+    ran.set("end_time", scene.end_time);
+    const std::string hash = hash_json({{"dpm", to_json(ran)}, {"law", scene.drag}});
     const auto stamp = dir / "pass.json";
     if (std::filesystem::exists(dir / "drag_coverage.csv") && std::filesystem::exists(stamp)) {
         std::ifstream in(stamp);

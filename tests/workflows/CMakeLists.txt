@@ -9,7 +9,7 @@ mlf_add_test(test_pipeline SOURCES test_pipeline.cpp LABELS unit DEPENDS mlf::wo
 add_dependencies(test_pipeline mlf)
 mlf_add_test(test_scene_sizing SOURCES test_scene_sizing.cpp LABELS unit DEPENDS mlf::workflows)
 if(TARGET mlf_dpm AND TARGET mlf_lbm AND TARGET mlf_tfm AND TARGET mlf_fitting)
-  mlf_add_test(test_pipeline_levels SOURCES test_pipeline_levels.cpp LABELS validation DEPENDS mlf::closures
+  mlf_add_test(test_pipeline_levels SOURCES test_pipeline_levels.cpp LABELS validation DEPENDS mlf::closures mlf::workflows
                TIMEOUT 300)
   add_dependencies(test_pipeline_levels mlf)
 endif()

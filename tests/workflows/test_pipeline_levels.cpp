@@ -23,6 +23,7 @@
 #include "closures/drag_law.hpp"
 #include "closures/ktgf/closure_file.hpp"
 #include "tests/workflows/pipeline_run.hpp"
+#include "workflows/scene_sizing.hpp"
 
 extern char** environ;
 
@@ -83,8 +84,35 @@ TEST_F(PipelineLevels, LbmCampaignIsSizedFromTheDpmScene) {
     EXPECT_GE(phi.front(), std::max(0.05, range["phi_min"].get<double>()) - 1e-3);
     EXPECT_LE(phi.back(), std::min(0.6, range["phi_max"].get<double>()) + 1e-3);
     bool logged = false;
-    for (const auto& ch : m["model_choices"]) logged = logged || ch["what"] == "lbm.phi";
+    std::string sizing;
+    for (const auto& ch : m["model_choices"]) {
+        logged = logged || ch["what"] == "lbm.phi";
+        if (ch["what"] == "lbm.sizing") sizing = ch["choice"].get<std::string>();
+    }
     EXPECT_TRUE(logged) << "the campaign sizing is not among the model choices";
+    // The tiny scene is fluidised (a jet), so its density comes from a first DPM pass.
+    EXPECT_EQ(sizing, "first DPM pass");
+}
+
+// The predicted coverage is the first pass's density inside the hull of the table's points,
+// recomputed here from the pass's bins; the DPM stage then measures it with the fitted law. The
+// tiny case runs SC arrays in Stokes flow only (its LBM would need d ~ 40 at the bed's Re ~ 300),
+// so both are small, and they agree to 0.05: the laws of the pass and of the stage differ, the
+// table's hull does not.
+TEST_F(PipelineLevels, PredictedCoverageIsTheFirstPassDensityInsideTheHull) {
+    ASSERT_EQ(status_, 0);
+    const auto m = read_json(run_ / "manifest.json");
+    const auto lbm_case = read_json(run_ / "lbm" / "manifest.json")["case"];
+    const fs::path pass = run_ / "sizing_pass" / "drag_coverage.csv";
+    ASSERT_TRUE(fs::exists(pass));
+    const auto phi = lbm_case["phi"].get<std::vector<double>>(), re = lbm_case["re"].get<std::vector<double>>();
+    const auto re_limit = lbm_case.contains("re_limit") ? lbm_case["re_limit"].get<std::vector<double>>()
+                                                        : std::vector<double>{};
+    const double predicted = mlf::predicted_coverage(mlf::force_density_from_csv(pass), phi, re, re_limit);
+    ASSERT_TRUE(m["derived"]["lbm_predicted_coverage"].is_number());
+    EXPECT_NEAR(m["derived"]["lbm_predicted_coverage"].get<double>(), predicted, 1e-12);
+    const double measured = read_json(run_ / "dpm" / "manifest.json")["derived"]["dpm"]["drag_coverage"].get<double>();
+    EXPECT_NEAR(measured, predicted, 0.05);
 }
 
 TEST_F(PipelineLevels, DpmLoadsTheFittedLaw) {
