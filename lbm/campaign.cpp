@@ -425,8 +425,8 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
             r = run_point(pt, s, share);
         } catch (const SolverError& e) {
             // In the narrow gaps of dense random arrays the peak speed exceeds the sizing's
-            // 3 U_s/(1 - phi) estimate: one retry at half the Mach limit, with d raised where
-            // the stable margin then needs it, before giving up.
+            // 3 U_s/(1 - phi) estimate, and its near-contacts need cells: one retry at half the
+            // Mach limit and 1.5 times the resolution (more where the stable margin needs it).
             if (!s.auto_d || pt.re == 0) throw;
             CampaignSettings half = s;
             half.base.mach_max = 0.5 * s.base.mach_max;
@@ -435,7 +435,7 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
             q.phi = pt.phi;
             q.re = pt.re;
             CampaignPoint retry = pt;
-            retry.d = std::max(pt.d, std::ceil(stable_resolution(q)));
+            retry.d = std::max(std::ceil(1.5 * pt.d), std::ceil(stable_resolution(q)));
             if (retry.d_fine > 0) retry.d_fine = std::round(s.resolution_ratio * retry.d);
             m.add_warning(fmt::format("lbm: point {}: {}; rerun at the Mach limit {} and d = {} ([lbm] auto_d = false "
                                       "stops instead)",

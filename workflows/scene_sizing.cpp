@@ -160,9 +160,9 @@ ForceDensity density_from_estimate(const dpm::PhiReRange& r) {
 
 #ifdef MLF_HAVE_LBM
 // A rough wall time of a campaign: Σ over points of configurations x (cells x steps) / rate, at
-// ~1000 steps to a steady drag and 5e6 cell updates per second (porous random arrays, one
-// thread, this code on a loaded 2-core machine; docs/workflows.md). Only to say up front that a
-// budget is short.
+// ~1000 steps to a steady drag and 3e7 cell updates per second (porous random arrays, including
+// the array generation, on the idle 2-core machine: the quickstart's campaign; docs/workflows.md).
+// Only to say up front that a budget is short; a loaded machine is several times slower.
 double campaign_cost_s(const lbm::CampaignSettings& s) {
     double cost = 0;
     for (const auto& pt : lbm::campaign_points(s)) {
@@ -179,7 +179,7 @@ double campaign_cost_s(const lbm::CampaignSettings& s) {
             p.d = pt.d_fine;
             fine = std::pow(lbm::size_drag_point(p).box, 3) * std::min(k, s.pair_realisations);
         }
-        cost += (k * cells + fine) * 1000.0 / 5e6;
+        cost += (k * cells + fine) * 1000.0 / 3e7;
     }
     return cost;
 }
@@ -203,10 +203,12 @@ void size_lbm_from_dpm(Case& c, Manifest& m) {
         return;
     }
     // The densest φ the campaign's array kinds hold (touching spheres: SC 0.5236, BCC 0.6802,
-    // FCC 0.7405; random arrays are compacted up to 0.61, lbm/sphere_array.hpp), with a margin.
-    double phi_cap = 0.61;
+    // FCC 0.7405), with a margin. Random arrays: 0.6, where the compaction of lbm/sphere_array.hpp
+    // still ends unjammed; at 0.61 it stalls for some seeds, and the near-contacts it leaves make
+    // the flow at finite Re diverge at d = 8 even at half the Mach limit.
+    double phi_cap = 0.6;
     for (const auto& kind : lbm.strings("arrays"))
-        phi_cap = std::min(phi_cap, kind == "sc" ? 0.5 : kind == "bcc" ? 0.65 : kind == "fcc" ? 0.7 : 0.61);
+        phi_cap = std::min(phi_cap, kind == "sc" ? 0.5 : kind == "bcc" ? 0.65 : kind == "fcc" ? 0.7 : 0.6);
     std::string mode = wf.string("lbm_sizing");
     double u_max = scene.background_velocity;
     for (const auto& j : scene.jets) u_max = std::max(u_max, j.velocity);
@@ -555,7 +557,9 @@ void check_visited_range(const Case& c, const std::filesystem::path& dpm_manifes
     const auto re = c.root.table("lbm").reals("re");
     const double phi_hi = *std::max_element(phi.begin(), phi.end());
     const double phi_lo = *std::min_element(phi.begin(), phi.end());
-    const double re_hi = *std::max_element(re.begin(), re.end());
+    double re_hi = *std::max_element(re.begin(), re.end());
+    if (c.root.table("lbm").has("re_limit"))
+        for (double x : c.root.table("lbm").reals("re_limit")) re_hi = std::max(re_hi, x);
     const double v_phi_max = visited["phi_max"].get<double>(), v_re_max = visited["re_max"].get<double>();
     const double v_phi_min = visited.value("phi_min", phi_lo);
     std::vector<std::string> out;

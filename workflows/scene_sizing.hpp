@@ -40,7 +40,7 @@ struct CampaignSizing {
     double re_quantile = 0.98;          // Re top of each φ band: this force-weighted quantile
     double phi_tail = 0.02;             // φ from this quantile ...
     double phi_top = 0.999;             // ... to this one (the bed's packing)
-    double phi_cap = 0.61, re_cap = 2000;
+    double phi_cap = 0.6, re_cap = 2000;
     double coverage_goal = 0.9;
 };
 struct SizedCampaign {
