@@ -1,6 +1,6 @@
 #pragma once
-// The one drag interface of the framework (REFERENCE.md §1): every consumer asks for F_d(φ, Re),
-// drag only, superficial slip, Re = ρ_g d U_s/μ_g, and derives F_t and β from it. A law is
+// The one drag interface of the framework (docs/physics/conventions.md §1): every consumer asks for F_d(φ,
+// Re), drag only, superficial slip, Re = ρ_g d U_s/μ_g, and derives F_t and β from it. A law is
 // chosen by name once, at set-up, into a DragLaw holding a std::variant of the concrete laws;
 // hot loops call visit() so the law's code is inlined with no virtual dispatch.
 #include <string>
@@ -31,7 +31,7 @@ using DragVariant = std::variant<drag::SchillerNaumann, drag::Ergun, drag::WenYu
                                  drag::Bvk, drag::Tenneti, drag::Tang, drag::SyamlalObrien, drag::CarmanKozeny,
                                  drag::FittedDrag>;  // fitted: a law file of `mlf fit drag`
 
-// Relations of REFERENCE.md §1, shared by every law.
+// Relations of docs/physics/conventions.md §1, shared by every law.
 inline double F_t_from_F_d(double F_d, double phi) { return F_d / (1.0 - phi); }
 // β [kg/(m³ s)]: force per volume = β (u − v).  β = 18 μ φ (1−φ) F_d / d².
 inline double beta_from_F_d(double F_d, double phi, double mu, double d) {
@@ -78,7 +78,7 @@ private:
 
 using DragRegistry = Registry<DragLaw>;
 
-// Fills `registry` with every built-in law of REFERENCE.md §2.
+// Fills `registry` with every built-in law of docs/physics/drag.md §2.
 void register_builtin_drag_laws(DragRegistry& registry);
 // The process-wide registry, filled with the built-in laws on first use.
 DragRegistry& drag_registry();

@@ -1,5 +1,5 @@
 #pragma once
-// Files appear atomically (DESIGN.md §5): content goes to a temporary name in the same folder and
+// Files appear atomically (docs/design.md §5): content goes to a temporary name in the same folder and
 // is renamed over the target only when complete, so an interrupted run never leaves a truncated
 // file that looks finished.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// Strict TOML case files (DESIGN.md §4). A schema names every table and key with its type,
+// Strict TOML case files (docs/design.md §4). A schema names every table and key with its type,
 // default, physical range and description; reading a case checks the file against it and
 // collects every problem (unknown key with the nearest valid one, wrong type, value out of range,
 // missing required key) with file and line, then throws one InputError before any work starts.

@@ -1,5 +1,5 @@
 #pragma once
-// HDF5 data files (DESIGN.md §5, REFERENCE.md §6) over the HDF5 C++ API: groups addressed by
+// HDF5 data files (docs/design.md §5, docs/file_formats.md) over the HDF5 C++ API: groups addressed by
 // path, double and integer datasets of any rank in C order (e.g. [z][y][x][comp]), each carrying
 // a `units` attribute, string and numeric attributes on the file, groups and datasets, and
 // extendable time series (chunked, unlimited first dimension). Every file gets a root attribute

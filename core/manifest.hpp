@@ -1,5 +1,5 @@
 #pragma once
-// manifest.json of a run (DESIGN.md §5): program version and git revision, the resolved case,
+// manifest.json of a run (docs/design.md §5): program version and git revision, the resolved case,
 // derived dimensionless numbers, wall times per stage, warnings and the files written. Every
 // output of a run goes through here so the list of files is complete; the manifest itself is
 // rewritten atomically after each addition, so a crashed run still says what it wrote.
@@ -25,7 +25,7 @@ public:
     void add_wall_time(const std::string& stage, double seconds);
     // Also logged unless `log` is false (a record merged from a stage that logged it already).
     void add_warning(const std::string& message, bool log = true);
-    // A modelling decision the program took for the user (DESIGN.md §6: a scene gets no more model
+    // A modelling decision the program took for the user (docs/design.md §6: a scene gets no more model
     // than it needs): what was decided, the choice and why; the case key that overrides it belongs
     // in the reason. Logged, and listed under "model_choices" (one entry per `what`).
     void add_choice(const std::string& what, const std::string& choice, const std::string& reason, bool log = true);

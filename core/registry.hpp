@@ -1,5 +1,5 @@
 #pragma once
-// The named-model registry of DESIGN.md §2: a map from a name to a factory plus the facts a user
+// The named-model registry of docs/design.md §2: a map from a name to a factory plus the facts a user
 // needs to choose (description, validity, reference). Filled by explicit register_builtin_*()
 // calls; no macros, no static initialisation. A hot loop never sees it: the factory returns a
 // concrete value (usually a std::variant alternative) resolved once at set-up.

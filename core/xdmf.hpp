@@ -1,6 +1,6 @@
 #pragma once
 // XDMF (.xmf) descriptions of HDF5 series so that ParaView 5.11 and VisIt open them directly
-// (REFERENCE.md §6). The layout that both readers agree on:
+// (docs/file_formats.md). The layout that both readers agree on:
 //   - fields: `3DRectMesh` topology with Dimensions="Nz+1 Ny+1 Nx+1" (node counts, slowest index
 //     first) and `VXVYVZ` geometry from three 1-D node-coordinate arrays; cell data with
 //     Center="Cell" and Dimensions="Nz Ny Nx" (vectors "Nz Ny Nx 3"). The topology counts nodes and

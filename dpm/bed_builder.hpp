@@ -1,7 +1,7 @@
 #pragma once
 // Initial particle placement: a loose cubic lattice (pitch `spacing` · d) filling a region from
 // its bottom up, with a seeded random jitter so that settling does not keep the lattice order
-// (DESIGN.md §3: randomness from an explicit seed).
+// (docs/design.md §3: randomness from an explicit seed).
 #include <array>
 #include <cstdint>
 

@@ -28,7 +28,7 @@ ContactTable glass_table(const std::vector<Species>& s) {
     return ContactTable(s, {"glass"}, {{{"glass", "glass"}, p}, {{"glass", "wall"}, p}}, ContactEnd::Overlap);
 }
 
-// The seed-scale packed bed (dpm/benchmark.hpp): materials and box.
+// The full-scale packed bed of Deen et al. (2006) (dpm/benchmark.hpp): materials and box.
 constexpr double kPackedKn = 7000.0, kPackedMu = 0.1;
 const std::array<double, 3> kPackedBox{0.15, 0.015, 0.45};
 
@@ -156,7 +156,7 @@ void write_liggghts_data(const Particles& p, const Species& s, const std::filesy
     {
         std::ofstream f(tmp);
         if (!f) throw std::runtime_error(fmt::format("bench dpm: cannot write {}: {}", path.string(), std::strerror(errno)));
-        f << "settled seed-scale bed written by mlf bench dpm\n\n" << p.size() << " atoms\n1 atom types\n\n";
+        f << "settled full-scale bed of Deen et al. (2006) written by mlf bench dpm\n\n" << p.size() << " atoms\n1 atom types\n\n";
         f << fmt::format("0 {} xlo xhi\n0 {} ylo yhi\n0 {} zlo zhi\n\nAtoms\n\n", kPackedBox[0], kPackedBox[1],
                          kPackedBox[2]);
         for (std::size_t i = 0; i < p.size(); ++i)

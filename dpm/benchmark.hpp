@@ -1,6 +1,6 @@
 #pragma once
 // `mlf bench dpm`: particle-steps per second of
-//   (a) packed_bed, the headline: the seed-scale pseudo-2D bed of Table 1 of the seed paper
+//   (a) packed_bed, the headline: the full-scale pseudo-2D bed of Deen et al. (2006) of Table 1 of Deen et al. (2006)
 //       (150 × 15 × 450 mm box with walls, 20 350 glass spheres of 2.5 mm, 2526 kg/m³,
 //       k_n = 7000 N/m, e_n = 0.97, μ = 0.1 for pairs and walls, Δt = t_c/20, gas at rest), timed
 //       after it has settled: a lattice start poured with e_n = 0.3 until the kinetic energy per

@@ -1,6 +1,6 @@
 #pragma once
 // CFD-DEM driver: one gas step of Δt_gas, then n_sub DEM steps of Δt_gas/n_sub with the gas force
-// on each particle held (seed paper: gas 10⁻⁴ s, particles ~10⁻⁵ s, Table 1). The DEM step is the
+// on each particle held (Deen et al. 2006: gas 10⁻⁴ s, particles ~10⁻⁵ s, Table 1). The DEM step is the
 // largest Δt_gas/n_sub not above dt_fraction · t_c (or the explicit DEM dt), so both clocks agree.
 // Order within a gas step: porosity from the particles → drag coefficients from the old gas
 // velocity → gas pressure-correction step with implicit drag → particle forces from the new gas

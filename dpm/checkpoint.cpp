@@ -1,4 +1,4 @@
-// Checkpoint save/restore of the CFD-DEM state (REFERENCE.md §4, "restarts drift from stale
+// Checkpoint save/restore of the CFD-DEM state (docs/physics/dpm.md §4, "restarts drift from stale
 // ghosts"): everything a step reads is written, in the particles' current (sorted) order, so a
 // restored run repeats the uninterrupted one operation by operation — the porosity and spring
 // histories, the Verlet list with its build positions, the forces F(t) of the last kick, the gas

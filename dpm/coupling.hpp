@@ -1,5 +1,6 @@
 #pragma once
-// Two-way coupling between the particles and the gas (seed paper eq. 7, Model A of REFERENCE.md §1).
+// Two-way coupling between the particles and the gas (Deen et al. 2006, eq. 7, Model A of
+// docs/physics/conventions.md §1).
 //
 // Distribution function D (Hoomans et al. 1996, volume weighting): each particle's volume is
 // spread as a cube of equal volume (edge s = d (π/6)^{1/3}) over the control volumes it overlaps,
@@ -10,8 +11,8 @@
 //   velocity component (the weight of a boundary face with prescribed velocity goes to the
 //   nearest solved face, so every particle exchanges its drag with the gas),
 //   the drag sink of the gas: B_f = Σ_i w_if γ_i / V_f and S_f = Σ_i w_if γ_i v_i / V_f.
-// Drag on particle i (REFERENCE.md §1): F_i = γ_i (u_i − v_i), γ_i = 3π μ d (1−φ_i) F_d(φ_i, Re_i),
-// Re_i = ρ_g d (1−φ_i)|u_i − v_i|/μ, plus −V_i ∇p. γ_i is evaluated from the old gas velocity,
+// Drag on particle i (docs/physics/conventions.md §1): F_i = γ_i (u_i − v_i), γ_i = 3π μ d (1−φ_i) F_d(φ_i,
+// Re_i), Re_i = ρ_g d (1−φ_i)|u_i − v_i|/μ, plus −V_i ∇p. γ_i is evaluated from the old gas velocity,
 // the force from the new one with the same weights, so the drag the gas loses equals the drag the
 // particles gain to round-off (on the solved axes; in pseudo-2D the y drag acts on particles only,
 // against a gas at rest in y). The force is held over the DEM sub-steps of one gas step.

@@ -10,7 +10,7 @@
 //   sweep.csv       ramp only: mean ΔP, bed height and porosity per velocity step
 //   averages.h5/.xmf  time averages on the gas grid: eps_s_mean, u_s_mean, flux_s_mean,
 //                   theta_mean (ensemble) and theta_single_mean (single-particle), both with the
-//                   bin bias of the resolved velocity gradient removed (REFERENCE.md §4), and the
+//                   bin bias of the resolved velocity gradient removed (docs/physics/dpm.md §4), and the
 //                   uncorrected *_raw fields
 //   particles.h5/.xmf, fields.h5/.xmf  snapshots (positions, velocities, species; ε, p, u_g)
 //   checkpoint.h5   the complete state every checkpoint_interval, written atomically; with

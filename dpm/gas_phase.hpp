@@ -1,6 +1,7 @@
 #pragma once
-// The volume-averaged gas phase of CFD-DEM (seed paper eqs. 5–6, Model A of REFERENCE.md §1) on
-// the staggered grid of core/grid, for an incompressible gas (ρ_g constant, low Mach number):
+// The volume-averaged gas phase of CFD-DEM (Deen et al. 2006, eqs. 5–6, Model A of
+// docs/physics/conventions.md §1) on the staggered grid of core/grid, for an incompressible gas (ρ_g
+// constant, low Mach number):
 //
 //   ∂ε/∂t + ∇·(ε u) = 0
 //   ε ρ_g (∂u/∂t + u·∇u) = −ε ∇p + μ_g ε ∇²u − (B u − S) + ε ρ_g g
@@ -33,7 +34,7 @@ namespace mlf::dpm {
 struct GasSettings {
     double density = 1.2;     // kg/m³ (air)
     double viscosity = 1.8e-5;  // Pa s
-    double dt = 1e-4;         // s, the seed paper's gas step (Table 1)
+    double dt = 1e-4;         // s, Deen et al.'s (2006) gas step (Table 1)
     std::array<double, 3> gravity{0, 0, -9.81};
     bool continuity_ddt = true;  // keep ∂ε/∂t in the continuity equation
     bool convection = true;

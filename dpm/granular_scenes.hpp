@@ -114,7 +114,7 @@ struct ShearResult {
     std::array<double, 3> box{};
     BlockStats theta, pressure, pressure_kinetic, pressure_contact, sigma_xz, viscosity;
     BlockStats dissipation, collision_frequency, shear_work;  // Γ and −σ_xz γ̇ in W/m³
-    // Dimensionless groups of REFERENCE.md §5, block-averaged sample by sample:
+    // Dimensionless groups of docs/physics/tfm.md §5, block-averaged sample by sample:
     // p/(ε_sρ_sΘ), μ/(ρ_s d√Θ), Γd/(ρ_sΘ^{3/2}).
     BlockStats pressure_group, viscosity_group, dissipation_group;
     // Contact stress components σ_xz, σ_zx (W/V) and their difference (zero in the mean: the

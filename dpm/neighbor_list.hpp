@@ -1,7 +1,7 @@
 #pragma once
 // Neighbour search: linked cells (cell edge ≥ d_max + skin) build a half Verlet list of every pair
 // closer than r_i + r_j + skin; the list stays valid while no particle has moved more than skin/2
-// since the build (REFERENCE.md §4), which the caller checks with needs_rebuild().
+// since the build (docs/physics/dpm.md §4), which the caller checks with needs_rebuild().
 //
 // A rebuild also sorts the particles by linked cell (spatial locality for the force kernel) and
 // carries each contact's tangential spring ξ over to the new list, so the contact history survives

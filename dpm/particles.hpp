@@ -1,5 +1,5 @@
 #pragma once
-// Particles of the discrete particle model in structure-of-arrays form (DESIGN.md §6): one array
+// Particles of the discrete particle model in structure-of-arrays form (docs/design.md §6): one array
 // per coordinate, so the contact and coupling kernels stream through memory. Spheres of any number
 // of species, each species with its diameter, density and material (the material selects the
 // contact parameters of a pair, dpm/contact_model.hpp). SI units throughout.

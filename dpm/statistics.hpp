@@ -1,5 +1,5 @@
 #pragma once
-// Statistics of a CFD-DEM run on the gas grid (REFERENCE.md §4).
+// Statistics of a CFD-DEM run on the gas grid (docs/physics/dpm.md §4).
 //
 // Granular temperature per cell (particles binned by centre, mass-weighted):
 //   ensemble  θ_e = ⅓ Σ m |v − ū_cell(t)|² / Σ m  — fluctuations about the instantaneous cell

@@ -1,6 +1,6 @@
 #pragma once
 // Weighted least-squares fits of a drag law F_d(φ, Re; p) to a drag table with Ceres
-// (REFERENCE.md §5, "Ceres 2.1"):
+// (docs/physics/tfm.md §5, "Ceres 2.1"):
 //   residual_i = (F_model,i − F_i)/σ_i    with the table's σ,
 //   residual_i = (F_model,i − F_i)/F_i    without (relative errors),
 // optionally through a robust loss (Huber or Cauchy, scale a on the residual), with bounds.

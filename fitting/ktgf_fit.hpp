@@ -1,5 +1,5 @@
 #pragma once
-// Ceres fits of KTGF closures to granular DEM statistics (REFERENCE.md §5, "Extraction from DEM",
+// Ceres fits of KTGF closures to granular DEM statistics (docs/physics/tfm.md §5, "Extraction from DEM",
 // "Ceres 2.1"), with the same uncertainty treatment as the drag fits (fitting/drag_fit.hpp):
 // ceres::Covariance with DENSE_SVD, scaled by 2·cost/(N−P) when the data carry no σ, the
 // correlation matrix, and a warning for |corr| > 0.95. A fit that does not end with

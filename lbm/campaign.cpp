@@ -246,7 +246,7 @@ void write_tables(const nlohmann::json& rows, const CampaignSettings& s, Manifes
         arrays += (arrays.empty() ? "" : ",") + r["array"].get<std::string>();
     }
     write_csv(m.path(s.table + ".csv"), csv);
-    m.add_file(s.table + ".csv", "LBM drag table (F_d drag only, F_t total; REFERENCE.md §1)");
+    m.add_file(s.table + ".csv", "LBM drag table (F_d drag only, F_t total; docs/physics/conventions.md §1)");
     write_atomic(m.path(s.table + ".h5"), [&](const std::filesystem::path& tmp) {
         Hdf5File h = Hdf5File::create(tmp);
         for (std::size_t k = 0; k < kColumns.size(); ++k)

@@ -1,5 +1,5 @@
 #pragma once
-// Collision operators chosen by name (DESIGN.md §2): the registry maps "trt", "bgk", "mrt" to a
+// Collision operators chosen by name (docs/design.md §2): the registry maps "trt", "bgk", "mrt" to a
 // CollisionModel, a std::variant of the concrete operators; the solver resolves it once with
 // std::visit and instantiates its sweep for the concrete type (no virtual call per cell).
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // One drag measurement on a fixed sphere array: the physical input (solid fraction, Reynolds
 // number, array kind, spheres or unit cells, cells per diameter), the lattice quantities it
-// fixes (box, tau, force, Mach number), and the result in both conventions of REFERENCE.md §1:
+// fixes (box, tau, force, Mach number), and the result in both conventions of docs/physics/conventions.md §1:
 // F_d = f_d/(3 pi mu d U_s) (drag only, what momentum exchange measures when only the fluid is
 // forced) and F_t = F_d/(1 - phi) (total force), with U_s the box-averaged (superficial) velocity
 // and Re = rho d U_s/mu.
@@ -30,7 +30,7 @@ struct DragPointSpec {
     std::string boundary = "cli";
     double tau = 0.0;         // 0: chosen by the sizing
     // Design limit on the estimated peak Mach number: 0.17 is a peak lattice speed of 0.1, the
-    // limit REFERENCE.md §3 gives for an O(Ma^2) error of 1-3 %.
+    // limit docs/physics/lbm.md §3 gives for an O(Ma^2) error of 1-3 %.
     double mach_max = 0.17;
     double mach_fail = 0.4;   // a measured peak Mach number above this stops the run
     double tolerance = 1e-5;  // relative change of F_d between checks

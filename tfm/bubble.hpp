@@ -1,5 +1,5 @@
 #pragma once
-// Bubble detection in a two-fluid solution (REFERENCE.md §5): cells with ε_g > 0.8 form bubbles;
+// Bubble detection in a two-fluid solution (docs/physics/tfm.md §5): cells with ε_g > 0.8 form bubbles;
 // the connected region (4-neighbour) that touches the top row is the freeboard, every other
 // region is a bubble, of equivalent diameter d_b = √(4A/π) in the x–z plane.
 #include <vector>

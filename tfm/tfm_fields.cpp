@@ -10,7 +10,7 @@ namespace mlf::tfm::detail {
 
 namespace {
 // g₀ is evaluated at min(ε_s, 0.63): Ma–Ahmadi and Lun–Savage diverge at packing, and beyond 0.63
-// the frictional pressure carries the load (REFERENCE.md §5 failure table).
+// the frictional pressure carries the load (docs/physics/tfm.md §5 failure table).
 constexpr double kG0Cap = 0.63;
 constexpr double kDilute = 1e-3;
 

@@ -1,4 +1,4 @@
-// Momentum of both phases (REFERENCE.md §5, Model A): an explicit predictor (flux-form TVD
+// Momentum of both phases (docs/physics/tfm.md §5, Model A): an explicit predictor (flux-form TVD
 // convection, stresses, explicit solids pressure, gravity) and the coupled 2×2 solve per face that
 // makes the interphase drag implicit:
 //   [M_g+D_g+β   −β       ] [u_g]   [r_g]   [ε_g]
@@ -46,7 +46,7 @@ constexpr double kExplicitViscousShare = 0.5;
 // face value upwinded by m_f. The first sum telescopes over the domain (interior momentum fluxes
 // cancel); the second, taken at u^{n+1} with the time derivative ε_f(u^{n+1} − u^n)/Δt (ε_f the
 // mean of the two cells, tfm_fields.cpp), turns the update into the conservative
-// ∂(εu)/∂t + ∇·(εuu) (REFERENCE.md §5) up to the lag of m (old velocities) by one step; ρ
+// ∂(εu)/∂t + ∇·(εuu) (docs/physics/tfm.md §5) up to the lag of m (old velocities) by one step; ρ
 // multiplies C outside. The advective form ε_f(u·∇)u this replaces does not telescope and left the
 // time-mean pressure drop of a slugging column 5 % above the bed weight with van Leer.
 struct Convection {

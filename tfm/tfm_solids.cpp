@@ -1,5 +1,5 @@
 // Solids continuity ∂ε_s/∂t + ∇·(ε_s u_s) = 0 with bounded TVD face fractions, followed by the
-// implicit solids-pressure correction that keeps ε_s below packing (REFERENCE.md §5 failure
+// implicit solids-pressure correction that keeps ε_s below packing (docs/physics/tfm.md §5 failure
 // table: "implicit dP*/dε"). The correction solves, by Newton passes on P(ε) = p_s + p_f at the
 // frozen Θ^n (until the ε change of a pass is below solids_pressure_tolerance),
 //     Δ_c + (Δt/V) Σ_f (A_f/h) D_f (Q_c − Q_nb) = 0,   Q = P(ε^{n+1}) − P(ε^n),   D_f = ε̃_s/A_s,

@@ -1,5 +1,5 @@
 #pragma once
-// The two-fluid model with KTGF (REFERENCE.md §5) on the shared staggered grid of core/grid.
+// The two-fluid model with KTGF (docs/physics/tfm.md §5) on the shared staggered grid of core/grid.
 // One step (tfm_solver.cpp) is a sequence of named passes:
 //   1. ghost-padded copies of the state; strain rate; KTGF closure fields; drag β per face
 //   2. momentum predictor + coupled 2×2 face solve (implicit drag)            tfm_momentum.cpp

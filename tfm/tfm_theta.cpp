@@ -1,4 +1,4 @@
-// Granular energy (REFERENCE.md §5, OpenFOAM kineticTheoryModel form):
+// Granular energy (docs/physics/tfm.md §5, OpenFOAM kineticTheoryModel form):
 //   (3/2)[∂(ε_sρ_sΘ)/∂t + ∇·(ε_sρ_su_sΘ)] = (−p_sI + τ_s):∇u_s + ∇·(κ_s∇Θ) − γ_s − 3βΘ (+ J_slip)
 // in the non-conservative form obtained with the discrete solids continuity, so that every sink
 // is implicit and every explicit source is non-negative (the sign-split sources of MFiX): the new Θ

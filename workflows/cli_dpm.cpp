@@ -83,7 +83,7 @@ void add_dpm_commands(CLI::App& app) {
     auto b = std::make_shared<dpm::DpmBenchmarkOptions>();
     auto bjson = std::make_shared<bool>(false);
     auto* c = bench->add_subcommand(
-        "dpm", "DPM: particle-steps/s of the settled seed-scale bed, a free-falling bed and the coupled bubbling bed, "
+        "dpm", "DPM: particle-steps/s of the settled full-scale bed of Deen et al. (2006), a free-falling bed and the coupled bubbling bed, "
                "1 and 2 threads");
     c->add_option("--packed-particles", b->packed_particles, "Spheres in the settled packed bed");
     c->add_option("--packed-steps", b->packed_steps, "Timed DEM steps of the settled packed bed");

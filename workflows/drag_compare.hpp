@@ -1,6 +1,6 @@
 #pragma once
-// The drag-law comparison: F_d of each law over φ at given Re, over Re at given φ, and the seed
-// paper's Fig. 2 form (F_d·(1−φ)² against φ at Re = 1), as CSV tables and matplotlib charts.
+// The drag-law comparison: F_d of each law over φ at given Re, over Re at given φ, and Deen et al.'s
+// (2006) Fig. 2 form (F_d·(1−φ)² against φ at Re = 1), as CSV tables and matplotlib charts.
 // A fitted law's curves carry F_d_sigma, one standard deviation from the covariance of its free
 // parameters (delta method, σ² = J C Jᵀ with J = ∂F_d/∂p; closures/drag/fitted_drag.hpp), which
 // the charts shade as a ±1σ band; beyond the join's band (the outer law alone) it is zero.

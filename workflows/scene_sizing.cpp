@@ -98,7 +98,7 @@ std::string list_text(const std::vector<double>& v) {
 
 #ifdef MLF_HAVE_DPM
 // The DPM scene for an estimate made before the pipeline runs: a fitted law that an upstream stage
-// has not written yet is stood in for by min(Ergun, Wen-Yu), the law the seed paper starts from.
+// has not written yet is stood in for by min(Ergun, Wen-Yu), the law Deen et al. (2006) start from.
 dpm::DpmScene scene_for_estimate(const CaseTable& dpm_table, Manifest& m) {
     CaseTable t = dpm_table;
     const std::string drag = t.string("drag");

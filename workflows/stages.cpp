@@ -54,7 +54,7 @@ void run_dpm_stage(const Case& c, Manifest& m, const RunOptions& o) {
         for (double re : {1.0, 10.0, 100.0}) probe.push_back({phi, re, law.F_d(phi, re)});
     m.set_derived("drag_loaded", {{"law", scene.drag}, {"probe", probe}});
     m.add_choice("dpm.gas_solver", scene.cells[1] == 1 ? "2D (x-z)" : "3D",
-                 scene.cells[1] == 1 ? "one gas cell through the depth: a pseudo-2D bed, as the seed paper does "
+                 scene.cells[1] == 1 ? "one gas cell through the depth: a pseudo-2D bed, as Deen et al. (2006) do "
                                        "([dpm] cells[1] > 1 gives the 3D gas solver)"
                                      : "more than one gas cell through the depth ([dpm] cells)");
     dpm::run_dpm_scene(scene, o.stage_output("dpm"), m, o.resume);  // records its results in the manifest

@@ -3,7 +3,7 @@
     /usr/bin/python3 cases/data/make_example_drag_table.py build/mlf > cases/data/example_drag_table.csv
 
 The true values come from the mlf executable itself (`mlf drag eval bvk --json`: Beetstra, van der
-Hoef & Kuipers, AIChE J. 53:489 (2007), REFERENCE.md §2.7), so the table is exactly the law of
+Hoef & Kuipers, AIChE J. 53:489 (2007), docs/physics/drag.md §2.7), so the table is exactly the law of
 the library. Each F_d is multiplied by (1 + 0.03 z), z standard normal from Python's own
 Mersenne Twister seeded with 20261213 (random.Random, stable across Python versions); sigma is
 the stated one-standard-deviation noise 0.03 F_d,true.

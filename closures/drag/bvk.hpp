@@ -2,7 +2,7 @@
 // Beetstra, van der Hoef & Kuipers (2007), LBM random arrays at finite Re, native F_d, superficial Re:
 //   F_d = 10φ/(1−φ)² + (1−φ)²(1 + 1.5√φ)
 //       + [0.413 Re / (24 (1−φ)²)] · [1/(1−φ) + 3φ(1−φ) + 8.4 Re^−0.343] / [1 + 10^(3φ) Re^(−(1+4φ)/2)]
-// Note the exponent −(1+4φ)/2 (REFERENCE.md §1 trap 3). Validity: φ = 0.1–0.6, Re ≤ 1000, on
+// Note the exponent −(1+4φ)/2 (docs/physics/conventions.md §1 trap 3). Validity: φ = 0.1–0.6, Re ≤ 1000, on
 // average within 10% of the LB data. Reference: Beetstra, van der Hoef & Kuipers, AIChE J.
 // 53:489 (2007); MFiX DRAG_BVK, OpenFOAM Beetstra.C.
 #include <cmath>

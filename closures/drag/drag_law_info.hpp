@@ -1,6 +1,6 @@
 #pragma once
 // What every drag law declares about itself: name, one-line description, native convention,
-// validity range in (φ, Re) and the reference. The closure interface is REFERENCE.md §1:
+// validity range in (φ, Re) and the reference. The closure interface is docs/physics/conventions.md §1:
 // F_d(φ, Re), drag only, superficial slip, Re = ρ_g d U_s / μ_g.
 #include <string_view>
 

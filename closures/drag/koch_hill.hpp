@@ -5,7 +5,7 @@
 //   F3 = 0.0673 + 0.212 φ + 0.0232/(1−φ)⁵
 //   F_t = F0 + ½ F3 Re   (the ½ turns HKL's radius-based Re into the project's Re)
 //   F_d = (1−φ) F_t
-// This is the HKL/Koch–Hill 16.14 variant (REFERENCE.md §1 trap 2); the inertial part is
+// This is the HKL/Koch–Hill 16.14 variant (docs/physics/conventions.md §1 trap 2); the inertial part is
 // strictly valid for Re ≳ 40. Reference: Hill, Koch & Ladd, JFM 448:213 and 448:243 (2001);
 // Koch & Hill, Annu. Rev. Fluid Mech. 33:619 (2001).
 #include <cmath>

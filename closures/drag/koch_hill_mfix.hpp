@@ -8,7 +8,7 @@
 //   φ > 0.01: F = F0 + F1 Re_a² up to Re_T2 = [F3 + √(F3² − 4F1(F0−F2))]/(2F1), then F2 + F3 Re_a
 //   φ ≤ 0.01: F = 1 + (3/8)Re_a up to Re_T1 = (F2 − 1)/(3/8 − F3), then F2 + F3 Re_a
 //   F_d = (1−φ) F
-// This is the 17.14 variant (REFERENCE.md §1 trap 2). Reference: Benyahia, Syamlal & O'Brien,
+// This is the 17.14 variant (docs/physics/conventions.md §1 trap 2). Reference: Benyahia, Syamlal & O'Brien,
 // Powder Technol. 162:166 (2006).
 #include <cmath>
 

@@ -5,7 +5,7 @@
 // with ⟨d⟩ the Sauter mean 1 / Σ_j (φ_j/φ)/d_j. At y = 1 the factor is 1 + 0.064(1−φ): MFiX
 // follows the Beetstra 2007 erratum, drops the y³ term for phase 1 and applies the factor in
 // Model B. We give the published factor, with the y³ term switchable, and leave the per-class
-// normalisation to the caller (REFERENCE.md §2.11, to be verified against the paper).
+// normalisation to the caller (docs/physics/drag.md §2.11, to be verified against the paper).
 // Reference: Beetstra, van der Hoef & Kuipers, AIChE J. 53:489 (2007).
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Tenneti, Garg & Subramaniam (2011), particle-resolved DNS of random arrays, native F_t
-// (it includes the mean-pressure-gradient drag, REFERENCE.md §1 trap 6), Re_m = project Re:
+// (it includes the mean-pressure-gradient drag, docs/physics/conventions.md §1 trap 6), Re_m = project Re:
 //   F_t = F_isol/(1−φ)³ + 5.81 φ/(1−φ)³ + 0.48 φ^(1/3)/(1−φ)⁴ + φ³ Re (0.95 + 0.61 φ³/(1−φ)²)
 //   F_isol = 1 + 0.15 Re^0.687,   F_d = (1−φ) F_t
 // Validity: φ = 0.1–0.5, Re ≤ 300. Reference: Tenneti, Garg & Subramaniam, Int. J. Multiphase

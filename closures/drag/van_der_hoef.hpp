@@ -2,7 +2,7 @@
 // van der Hoef, Beetstra & Kuipers (2005): lattice-Boltzmann drag of random arrays in Stokes flow,
 // native F_d (drag only):
 //   F_d = 10 φ/(1−φ)² + (1−φ)² (1 + 1.5 √φ)
-// Not the mixed form 10φ/(1−φ)³ + … (REFERENCE.md §1 trap 1). Re-independent.
+// Not the mixed form 10φ/(1−φ)³ + … (docs/physics/conventions.md §1 trap 1). Re-independent.
 // Validity: φ = 0.1–0.6, Stokes flow. Reference: van der Hoef, Beetstra & Kuipers, JFM 528:233 (2005).
 #include <cmath>
 

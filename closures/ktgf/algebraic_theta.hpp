@@ -1,6 +1,6 @@
 #pragma once
 // Algebraic (local-equilibrium) granular temperature: production = dissipation with convection,
-// diffusion and gas terms neglected (REFERENCE.md §5). With
+// diffusion and gas terms neglected (docs/physics/tfm.md §5). With
 //   p_s = (K₁ε_s + ρ_s)ε_sΘ,  λ_s = K₂ε_s√Θ,  μ_s = K₃ε_s√Θ,  γ_s = K₄ε_s²Θ^(3/2),
 //   K₁ = 2(1+e)ρ_s g₀,   K₄ = 12(1−e²)ρ_s g₀/(d√π),
 //   K₃ = ½dρ_s[(√π/(3(3−e)))(f + 0.4(1+e)(3e−1)ε_s g₀) + 1.6ε_s g₀(1+e)/√π],

@@ -2,7 +2,7 @@
 // Solids bulk viscosity, Lun et al. (1984):
 //   λ_s = (4/3) ε_s² ρ_s d g₀ (1+e) √(Θ/π)
 // Convention: enters τ_s = 2μ_s D_s + (λ_s − ⅔μ_s)(∇·u_s) I (MFiX stores λ_s − ⅔μ_s instead).
-// Validity: as the Lun pressure. Reference: Lun et al., JFM 140:223 (1984); REFERENCE.md §5.
+// Validity: as the Lun pressure. Reference: Lun et al., JFM 140:223 (1984); docs/physics/tfm.md §5.
 #include <cmath>
 
 #include "closures/ktgf/ktgf_model_info.hpp"

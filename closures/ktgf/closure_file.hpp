@@ -1,6 +1,6 @@
 #pragma once
 // KTGF closure files: the TOML file in which the fitting module hands a fitted closure set to the
-// two-fluid model (DESIGN.md §2: "fitted:PATH"). Layout:
+// two-fluid model (docs/design.md §2: "fitted:PATH"). Layout:
 //
 //   [ktgf]
 //   format_version = 1

@@ -3,7 +3,7 @@
 //   κ_s = [2κ_dil/((1+e)g₀)] [1 + (6/5)(1+e)g₀ε_s]² + 2 ε_s² ρ_s d g₀ (1+e) √(Θ/π),
 //   κ_dil = (75/384) ρ_s d √(πΘ).
 // Convention: the flux of fluctuation energy is −κ_s ∇Θ in the (3/2)ε_sρ_sΘ equation.
-// Validity: rapid flow. Reference: Gidaspow, Multiphase Flow and Fluidization (1994); REFERENCE.md §5.
+// Validity: rapid flow. Reference: Gidaspow, Multiphase Flow and Fluidization (1994); docs/physics/tfm.md §5.
 #include <cmath>
 
 #include "closures/ktgf/ktgf_model_info.hpp"

@@ -3,7 +3,7 @@
 // conductivity multiplied by 1.02513 (second-Sonine Enskog value at e = 1):
 //   κ_s = [2·1.02513 κ_dil/((1+e)g₀)] [1 + (6/5)(1+e)g₀ε_s]² + 2 ε_s² ρ_s d g₀ (1+e) √(Θ/π).
 // Reference: Goldschmidt, Kuipers & van Swaaij, CES 56:571 (2001), Table 2 (verify against the
-// paper, REFERENCE.md §5).
+// paper, docs/physics/tfm.md §5).
 #include "closures/ktgf/conductivity_gidaspow.hpp"
 
 namespace mlf::ktgf {

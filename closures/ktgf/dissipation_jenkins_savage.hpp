@@ -2,7 +2,8 @@
 // Collisional dissipation in the Jenkins–Savage form used by the Kuipers group:
 //   γ_s = 3(1 − e²) ε_s² ρ_s g₀ Θ [(4/d)√(Θ/π) − ∇·u_s]
 // It equals the Lun form when ∇·u_s = 0 and adds a compression term. Convention: as DissipationLun.
-// Reference: Jenkins & Savage, JFM 130:187 (1983); Kuipers et al., CES 47:1913 (1992); REFERENCE.md §5.
+// Reference: Jenkins & Savage, JFM 130:187 (1983); Kuipers et al., CES 47:1913 (1992);
+// docs/physics/tfm.md §5.
 #include <cmath>
 
 #include "closures/ktgf/ktgf_model_info.hpp"

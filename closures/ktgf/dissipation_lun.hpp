@@ -2,7 +2,7 @@
 // Collisional dissipation of granular energy, Lun et al. (1984) / Gidaspow (1994):
 //   γ_s = 12(1 − e²) ε_s² ρ_s g₀ Θ^(3/2) / (d√π)      [W/m³]
 // Convention: a sink in (3/2)[∂(ε_sρ_sΘ)/∂t + ...]. With it a homogeneous cooling state follows
-// Haff's law Θ = Θ₀/(1+t/t₀)², 1/t₀ = 4(1−e²)ε_s g₀ √Θ₀/(d√π) (REFERENCE.md §5).
+// Haff's law Θ = Θ₀/(1+t/t₀)², 1/t₀ = 4(1−e²)ε_s g₀ √Θ₀/(d√π) (docs/physics/tfm.md §5).
 // Reference: Lun et al., JFM 140:223 (1984); Gidaspow (1994).
 #include <cmath>
 

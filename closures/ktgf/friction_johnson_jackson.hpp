@@ -1,5 +1,5 @@
 #pragma once
-// Frictional stress of Johnson & Jackson (1987) in the OpenFOAM form (REFERENCE.md §5):
+// Frictional stress of Johnson & Jackson (1987) in the OpenFOAM form (docs/physics/tfm.md §5):
 //   p_f = Fr (ε_s − ε_min)^η / max(ε_max − ε_s, δ)^p  for ε_s > ε_min
 //   μ_f = 0.5 s · p_f sin φ_f   (OpenFOAM's ν_f = 0.5 p_f sinφ_f/ρ_s times ρ_s; the quirk assumes a unit
 //                               strain rate, kept here as published)

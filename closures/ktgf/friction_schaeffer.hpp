@@ -4,7 +4,7 @@
 //   dP*/dε_s = n A (ε_g* − ε_g)^(n−1)
 //   μ_f = P* sin φ_f / (2√I₂D), capped at μ_max = 100 Pa s (MFiX); I₂D = ½ D′:D′, D′ the deviator
 // of D_s. Convention: p_f, μ_f add to the kinetic p_s, μ_s. Validity: quasi-static dense flow,
-// ε_s ≥ ε_s*; the cap stands in for μ_f → ∞ when unsheared (REFERENCE.md §5 failure table).
+// ε_s ≥ ε_s*; the cap stands in for μ_f → ∞ when unsheared (docs/physics/tfm.md §5 failure table).
 // Reference: Schaeffer, J. Diff. Eq. 66:19 (1987); Syamlal, Rogers & O'Brien, MFIX documentation
 // (1993) for P*.
 #include <algorithm>

@@ -3,7 +3,7 @@
 //   g₀(ε_s) = (1 − ε_s/2)/(1 − ε_s)³,   dg₀/dε_s = (2.5 − ε_s)/(1 − ε_s)⁴.
 // Convention: ε_s = solids volume fraction (φ). Validity: the hard-sphere fluid up to the freezing
 // point ε_s ≈ 0.49; it stays finite at random close packing (g₀(0.64) ≈ 14.8), so frictional
-// pressure must stop overpacking (REFERENCE.md §5). Reference: Carnahan & Starling, J. Chem. Phys.
+// pressure must stop overpacking (docs/physics/tfm.md §5). Reference: Carnahan & Starling, J. Chem. Phys.
 // 51:635 (1969). The project default.
 #include "closures/ktgf/ktgf_model_info.hpp"
 

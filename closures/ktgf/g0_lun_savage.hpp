@@ -3,7 +3,7 @@
 //   g₀ = (1 − ε_s/ε_max)^(−2.5 ε_max),   dg₀/dε_s = 2.5 (1 − ε_s/ε_max)^(−2.5 ε_max − 1).
 // Convention: ε_s = solids fraction, ε_max = maximum packing (default 0.64). Validity:
 // 0 ≤ ε_s < ε_max; diverges at ε_max. Reference: Lun & Savage, Acta Mech. 63:15 (1986), as quoted
-// in Lun et al., JFM 140:223 (1984) follow-ups and REFERENCE.md §5.
+// in Lun et al., JFM 140:223 (1984) follow-ups and docs/physics/tfm.md §5.
 #include <cmath>
 
 #include "closures/ktgf/ktgf_model_info.hpp"

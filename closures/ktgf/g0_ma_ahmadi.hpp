@@ -2,7 +2,7 @@
 // Radial distribution function, Ma & Ahmadi (1986):
 //   g₀ = [1 + 2.5ε + 4.5904ε² + 4.515439ε³] / [1 − (ε/0.64356)³]^0.678021
 // with the paper's coefficient 4.5904 (the virial series needs ≈ 4.591; MFiX 21.3.2 codes 4.5094, a
-// transposition — REFERENCE.md §5). Diverges at ε_s = 0.64356 (random close packing).
+// transposition — docs/physics/tfm.md §5). Diverges at ε_s = 0.64356 (random close packing).
 // Convention: ε = solids fraction. Validity: 0 ≤ ε_s < 0.64356. Reference: Ma & Ahmadi,
 // J. Chem. Phys. 84:3449 (1986).
 #include <cmath>

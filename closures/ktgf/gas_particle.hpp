@@ -1,8 +1,8 @@
 #pragma once
-// Gas–particle terms of the granular energy equation (REFERENCE.md §5):
+// Gas–particle terms of the granular energy equation (docs/physics/tfm.md §5):
 //   damping:          J_vis = −3βΘ      (fluctuations relax against the gas through the mean drag β)
 //   slip production:  J_slip = +81 ε_s μ_g² |u_g − u_s|² / (g₀ d³ ρ_s √(πΘ))     (Koch & Sangani 1999)
-// Convention: β = 18μφ(1−φ)F_d/d² (REFERENCE.md §1, Model A); both are sources of the
+// Convention: β = 18μφ(1−φ)F_d/d² (docs/physics/conventions.md §1, Model A); both are sources of the
 // (3/2)[∂(ε_sρ_sΘ)/∂t + ...] equation. Validity: the slip term is the Stokes-flow result for
 // dense suspensions (Re ≪ 1, ε_s ≳ 0.1). Reference: Koch & Sangani, JFM 400:229 (1999);
 // Gidaspow (1994) for the damping form.

@@ -5,7 +5,7 @@
 // n is the outward normal of the flow domain (pointing into the wall), as in OpenFOAM's
 // JohnsonJacksonParticleSlip/Theta; ν_s = μ_s/ρ_s follows from the stress balance
 // μ_s ∂u/∂n = −(π/6)φ′ρ_s ε_s g₀ √(3Θ) u/ε_max. Validity: φ′ = 0 is free slip, φ′ → 1 approaches
-// no slip for dense flow. Reference: Johnson & Jackson, JFM 176:67 (1987); REFERENCE.md §5.
+// no slip for dense flow. Reference: Johnson & Jackson, JFM 176:67 (1987); docs/physics/tfm.md §5.
 #include <cmath>
 
 #include "closures/ktgf/ktgf_model_info.hpp"

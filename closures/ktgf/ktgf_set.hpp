@@ -1,5 +1,5 @@
 #pragma once
-// The KTGF closure set of the two-fluid model (REFERENCE.md §5): one chosen model per quantity,
+// The KTGF closure set of the two-fluid model (docs/physics/tfm.md §5): one chosen model per quantity,
 // each resolved from its name once into a std::variant, plus the coefficients a closure file may
 // replace (restitution coefficient e and prefactors of p_s, μ_s, λ_s, κ_s, γ_s; 1 is the theory).
 // A solver computes each closure field in its own pass: it visits the variant once per pass and

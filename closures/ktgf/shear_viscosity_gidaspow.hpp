@@ -4,7 +4,7 @@
 //   μ_dil = (5/96) ρ_s d √(πΘ).
 // Convention: dynamic viscosity [Pa s] of the solids phase (not per unit ε_s). Validity: rapid flow,
 // moderately dense; the dilute term diverges as g₀ ε_s → 0 only through 1/g₀ (finite).
-// Reference: Gidaspow, Multiphase Flow and Fluidization (1994); REFERENCE.md §5.
+// Reference: Gidaspow, Multiphase Flow and Fluidization (1994); docs/physics/tfm.md §5.
 #include <cmath>
 
 #include "closures/ktgf/ktgf_model_info.hpp"

@@ -5,7 +5,7 @@
 //   μ_s = [2·1.016 μ_dil/((1+e)g₀)] [1 + (4/5)(1+e)g₀ε_s]² + (4/5) ε_s² ρ_s d g₀ (1+e) √(Θ/π),
 //   μ_dil = (5/96) ρ_s d √(πΘ).
 // Convention, validity: as Gidaspow. Reference: Goldschmidt, Kuipers & van Swaaij, CES 56:571
-// (2001), Table 2 (grouping to verify against the paper, REFERENCE.md §5).
+// (2001), Table 2 (grouping to verify against the paper, docs/physics/tfm.md §5).
 #include "closures/ktgf/shear_viscosity_gidaspow.hpp"
 
 namespace mlf::ktgf {

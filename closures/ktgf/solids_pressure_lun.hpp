@@ -5,7 +5,7 @@
 // Convention: Θ = ⅓⟨c·c⟩ [m²/s²], e = normal restitution coefficient; the result is multiplied by
 // the closure set's prefactor c_p (1 for the theory; a fitted value from a closure file).
 // Validity: rapid granular flow, ε_s below the frictional regime. Reference: Lun, Savage, Jeffrey
-// & Chepurniy, JFM 140:223 (1984); REFERENCE.md §5. (Syamlal's form keeps only the collisional part.)
+// & Chepurniy, JFM 140:223 (1984); docs/physics/tfm.md §5. (Syamlal's form keeps only the collisional part.)
 #include "closures/ktgf/ktgf_model_info.hpp"
 
 namespace mlf::ktgf {

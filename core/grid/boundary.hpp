@@ -5,10 +5,10 @@
 //   free-slip wall    u·n = 0, ∂u_t/∂n = 0
 //   inlet             a uniform background superficial velocity plus any number of jets/spouts,
 //                     each a rectangle on the face with its own superficial velocity, start time
-//                     and duration (the seed paper's distributor + central jet, Table 1)
+//                     and duration (Deen et al.'s (2006) distributor + central jet, Table 1)
 //   pressure outlet   p = p_out at the face, ∂u/∂n = 0 for the outflow
 // Inlet velocities are superficial (volume flux per face area, U = ε u): a solver imposes the
-// face flux ε_f u_f = U, which is how the seed paper's "background velocity" is defined.
+// face flux ε_f u_f = U, which is how Deen et al.'s (2006) "background velocity" is defined.
 // Faces are numbered 2·axis + side, side 0 the low end (x = x0) and 1 the high end.
 // An axis can instead be periodic: its two faces are identified (face index 0 ≡ n along it, the
 // kinds of those two faces are then ignored: no inflow, no outlet), as in the periodic boxes of

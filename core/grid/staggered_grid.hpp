@@ -7,12 +7,12 @@
 // cell (i, j, k) along a, so there are n_a + 1 faces along a and n_b, n_c along the others.
 // Axis 0 = x (width), 1 = y (depth), 2 = z (height, gravity along −z in the scenes).
 //
-// Pseudo-2D beds (the seed paper's x–z gas grid): ny = 1, one cell through the whole depth; the
+// Pseudo-2D beds (Deen et al.'s (2006) x–z gas grid): ny = 1, one cell through the whole depth; the
 // y velocity is then not solved (is_2d() is true), and every loop over axes skips axis 1. The same
 // code with ny > 1 is the 3D solver.
 //
 // Storage is C order with x fastest: index(i, j, k) = i + n0 (j + n1 k); HDF5/XDMF writers can
-// dump a field as [z][y][x] directly (REFERENCE.md §6).
+// dump a field as [z][y][x] directly (docs/file_formats.md).
 #include <array>
 #include <cstddef>
 #include <vector>

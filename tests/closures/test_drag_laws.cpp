@@ -1,4 +1,4 @@
-// Every drag law against the tables of REFERENCE.md §2.12 (computed from the same formulas, so
+// Every drag law against the tables of docs/physics/drag.md §2.12 (computed from the same formulas, so
 // independent implementations agree to the four digits printed: tolerance 0.1 %, or half a unit
 // of the last printed digit where the table rounds harder), the F_d/F_t/β relations of §1, the
 // Gidaspow discontinuity, and the extrapolation flag.
@@ -31,7 +31,8 @@ struct Column {
 const std::vector<double> kStokesPhi{0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
 
 TEST(DragLawTable, StokesLimit) {
-    // REFERENCE.md §2.12, Re -> 0 (evaluated at Re = 0). MFiX-KH at 0.01 uses its dilute branch (0.99).
+    // docs/physics/drag.md §2.12, Re -> 0 (evaluated at Re = 0). MFiX-KH at 0.01 uses its dilute branch
+    // (0.99).
     const std::vector<Column> columns{
         {"bvk", {1.229, 1.759, 2.429, 4.194, 7.015, 11.813, 20.515, 37.846}},
         {"van_der_hoef", {1.229, 1.759, 2.429, 4.194, 7.015, 11.813, 20.515, 37.846}},
@@ -98,7 +99,8 @@ TEST(DragLawTable, ReynoldsThreeHundred) {
 }
 
 TEST(DragLawTable, TextValues) {
-    // REFERENCE.md §1 trap 3: BVK at phi = 0.3, Re = 100 is 19.69 (not 11.86 of the precedence bug).
+    // docs/physics/conventions.md §1 trap 3: BVK at phi = 0.3, Re = 100 is 19.69 (not 11.86 of the precedence
+    // bug).
     EXPECT_NEAR(make_drag_law("bvk").F_d(0.3, 100.0), 19.69, 0.005);
     // §2.1: isolated sphere.
     EXPECT_DOUBLE_EQ(make_drag_law("schiller_naumann").F_d(0.001, 0.0), 1.0);
@@ -133,7 +135,7 @@ TEST(DragLawRelations, FdFtBeta) {
                 const double slip = re * mu / (rho * d * (1 - phi));
                 EXPECT_NEAR(law.beta(phi, rho, mu, d, slip), beta, 1e-9 * beta) << name;
                 // In a fixed bed the force per volume beta*|u-v| equals n * f_d with n = phi/V_p and
-                // f_d = 3 pi mu d U_s F_d (REFERENCE.md §1).
+                // f_d = 3 pi mu d U_s F_d (docs/physics/conventions.md §1).
                 const double V_p = M_PI * d * d * d / 6.0;
                 const double n_f_d = phi / V_p * mlf::drag_force_on_particle(F_d, mu, d, (1 - phi) * slip);
                 EXPECT_NEAR(beta * slip, n_f_d, 1e-9 * n_f_d) << name;
@@ -143,14 +145,15 @@ TEST(DragLawRelations, FdFtBeta) {
 }
 
 TEST(DragLawBehaviour, GidaspowJumpsAtPorosityPointEight) {
-    // REFERENCE.md §2.4: at Re = 100 the switch jumps from 17.80 (Ergun) to 10.27 (Wen-Yu) at phi = 0.2.
+    // docs/physics/drag.md §2.4: at Re = 100 the switch jumps from 17.80 (Ergun) to 10.27 (Wen-Yu) at phi =
+    // 0.2.
     const auto g = make_drag_law("gidaspow");
     EXPECT_NEAR(g.F_d(0.2, 100.0), 17.80, 0.01);
     EXPECT_NEAR(g.F_d(0.2 - 1e-9, 100.0), 10.27, 0.01);
     // The min(Ergun, Wen-Yu) remedy is continuous there.
     const auto m = make_drag_law("ergun_wen_yu_min");
     EXPECT_NEAR(m.F_d(0.2, 100.0), m.F_d(0.2 - 1e-9, 100.0), 1e-6);
-    // It picks Wen-Yu up to phi ~ 0.49 at Re = 100 (REFERENCE.md §2.4).
+    // It picks Wen-Yu up to phi ~ 0.49 at Re = 100 (docs/physics/drag.md §2.4).
     EXPECT_DOUBLE_EQ(m.F_d(0.48, 100.0), make_drag_law("wen_yu").F_d(0.48, 100.0));
     EXPECT_DOUBLE_EQ(m.F_d(0.50, 100.0), make_drag_law("ergun").F_d(0.50, 100.0));
 }

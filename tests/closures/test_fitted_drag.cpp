@@ -37,7 +37,7 @@ const double kPhi[] = {0.05, 0.1, 0.2, 0.3, 0.39, 0.4, 0.5, 0.6};
 const double kRe[] = {0.0, 0.5, 1.0, 10.0, 100.0, 300.0, 1000.0};
 
 // At their published values the forms reproduce the library's laws (which test_drag_laws checks
-// against REFERENCE.md §2.12) to rounding.
+// against docs/physics/drag.md §2.12) to rounding.
 TEST(FittedDrag, FormsAtPublishedValuesAreThePublishedLaws) {
     const drag::FittedDrag bvk(published(drag::BvkLike{}));
     const drag::FittedDrag tenneti(published(drag::TennetiLike{}));
@@ -48,7 +48,7 @@ TEST(FittedDrag, FormsAtPublishedValuesAreThePublishedLaws) {
             EXPECT_NEAR(tenneti.F_d(phi, re), drag::Tenneti{}.F_d(phi, re), 1e-12 * drag::Tenneti{}.F_d(phi, re));
             EXPECT_NEAR(koch_hill.F_d(phi, re), drag::KochHill{}.F_d(phi, re), 1e-12 * drag::KochHill{}.F_d(phi, re));
         }
-    // One REFERENCE.md §2.12 value directly: BVK at phi = 0.3, Re = 100 is 19.69.
+    // One docs/physics/drag.md §2.12 value directly: BVK at phi = 0.3, Re = 100 is 19.69.
     EXPECT_NEAR(bvk.F_d(0.3, 100.0), 19.69, 0.005);
 }
 

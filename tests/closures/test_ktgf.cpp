@@ -1,4 +1,4 @@
-// KTGF closures against values computed by hand from the REFERENCE.md §5 formulas.
+// KTGF closures against values computed by hand from the docs/physics/tfm.md §5 formulas.
 // Common state unless stated: ε_s = 0.3, Θ = 0.01 m²/s², ρ_s = 2500 kg/m³, d = 500 µm, e = 0.9.
 #include <cmath>
 
@@ -11,7 +11,7 @@ namespace mlf::ktgf {
 namespace {
 
 constexpr double kEps = 0.3, kTheta = 0.01, kRho = 2500.0, kD = 5e-4, kE = 0.9;
-// g₀_CS(0.3) = (1 − 0.15)/0.7³ = 0.85/0.343 = 2.478134 (REFERENCE.md: 2.478).
+// g₀_CS(0.3) = (1 − 0.15)/0.7³ = 0.85/0.343 = 2.478134 (docs/physics/tfm.md §5: 2.478).
 constexpr double kG0 = 0.85 / 0.343;
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
@@ -99,7 +99,7 @@ TEST(KtgfConductivity, GidaspowAndKuipers) {
 TEST(KtgfDissipation, HaffCoolingTimeFromLun) {
     // γ = 12·0.19·0.09·2500·2.478134·0.01^1.5/(5e-4·√π) = 1271.28·... = 1434.49 W/m³;
     // (3/2)ε_sρ_s dΘ/dt = −γ and Θ = Θ₀/(1+t/t₀)² give t₀ = 2Θ₀·(3/2)ε_sρ_s/γ = 3·0.3·2500·0.01/1434.49
-    // = 15.685 ms (REFERENCE.md §5: 15.7 ms).
+    // = 15.685 ms (docs/physics/tfm.md §5: 15.7 ms).
     DissipationLun lun;
     const double gamma = lun.gamma_s(kEps, kG0, kTheta, 0.0, kRho, kD, kE);
     EXPECT_NEAR(gamma, 1434.49, 0.01);
@@ -128,7 +128,7 @@ TEST(KtgfGasParticle, DampingAndKochSangani) {
 }
 
 TEST(KtgfAlgebraicTheta, SimpleShearGivesBagnoldScaling) {
-    // trD = 0, tr(D²) = γ̇²/2 → Θ = K₃γ̇²/(K₄ε_s) (REFERENCE.md §5). γ̇ = 10 1/s:
+    // trD = 0, tr(D²) = γ̇²/2 → Θ = K₃γ̇²/(K₄ε_s) (docs/physics/tfm.md §5). γ̇ = 10 1/s:
     // OpenFOAM form (f = 1): K₃ = ½·5e-4·2500·[(√π/6.3)(1 + 0.4·1.9·1.7·0.743440) + 1.6·0.743440·1.9/√π]
     //   = 0.625·[0.281341·1.960523 + 1.275117] = 1.141667; K₄ = 12·0.19·2500·2.478134/8.86227e-4
     //   = 1.59384e7 → Θ = 1.141667·100/(1.59384e7·0.3) = 2.38763e-5

@@ -1,5 +1,5 @@
 #pragma once
-// Shared set-up of the dpm tests: 2.5 mm glass (2526 kg/m³, the seed paper's Table 1 particles)
+// Shared set-up of the dpm tests: 2.5 mm glass (2526 kg/m³, Deen et al.'s (2006) Table 1 particles)
 // in a box, one material pair for particle–particle and particle–wall contacts.
 #include <memory>
 

@@ -1,4 +1,4 @@
-// Contact coefficients against the numbers of REFERENCE.md §4 (computed from the formulas).
+// Contact coefficients against the numbers of docs/physics/dpm.md §4 (computed from the formulas).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ TEST(ContactModel, DampingInvertsRestitutionForBothContactEnds) {
 
 TEST(ContactModel, SchwagerPoschelShiftOfNominalRestitution) {
     // η from the overlap formula at e = 0.900, read with the force-based contact end: 0.902
-    // (REFERENCE.md §4, 2.5 mm glass at k = 1e5 N/m).
+    // (docs/physics/dpm.md §4, 2.5 mm glass at k = 1e5 N/m).
     const double k = 1e5, m = 0.5 * glass_mass(2.5e-3);
     const double eta = damping_from_restitution(k, m, 0.9, ContactEnd::Overlap);
     EXPECT_NEAR(restitution_from_damping(k, m, eta, ContactEnd::Force), 0.902, 0.0005);

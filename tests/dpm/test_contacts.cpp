@@ -1,5 +1,5 @@
 // Validation of the soft-sphere contact model against the exact solution of the damped linear
-// oscillator (REFERENCE.md §4): restitution and contact duration of normal particle–wall and
+// oscillator (docs/physics/dpm.md §4): restitution and contact duration of normal particle–wall and
 // particle–particle impacts in zero gravity, for both contact-end definitions; energy conservation
 // of a frictionless elastic gas; sticking and sliding regimes of oblique impacts; the overlap and
 // time-step limits.

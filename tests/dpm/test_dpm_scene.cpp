@@ -1,7 +1,7 @@
 // The [dpm] stage: the case table (defaults, strict checks with messages naming the key), the
 // a-priori (φ, Re) estimate against hand-computed values, and the checkpoint: a run interrupted at
 // its checkpoint and resumed writes the same series, bubbles, snapshots and averages, bit for bit,
-// as the uninterrupted run (REFERENCE.md §4: restarts must not drift).
+// as the uninterrupted run (docs/physics/dpm.md §4: restarts must not drift).
 #include <cmath>
 #include <filesystem>
 #include <fstream>

@@ -213,7 +213,7 @@ TEST(GranularCooling, HaffAndEnskogAtPhi005) { check_cooling(0.05, 1, 0.05, 0.05
 TEST(GranularCooling, HaffAndEnskogAtPhi010) { check_cooling(0.10, 4, 0.05, 0.05, 0.06); }
 
 // Steady simple shear: energy balance (shear work = dissipation, exact at steady state) and Θ
-// against Bagnold scaling at the binary-collision e, in two forms: K₃γ̇²/(K₄ε_s) of REFERENCE.md §5
+// against Bagnold scaling at the binary-collision e, in two forms: K₃γ̇²/(K₄ε_s) of docs/physics/tfm.md §5
 // (negative tolerance: not asserted) and μ_s γ̇² = γ_s with the Gidaspow μ_s and the Lun γ_s.
 // Measured (N = 1000, e = 0.9, Θ ≈ 0.01 m²/s²): K₃ form ratio 3.90 at φ = 0.1 (its viscosity has no
 // dilute 1/g₀ term, so it underpredicts Θ in dilute shear) and 1.16 at φ = 0.3; Gidaspow/Lun

@@ -1,9 +1,9 @@
-// Validation of the CFD-DEM coupling on fluidisation physics (REFERENCE.md §4): a packed bed of
+// Validation of the CFD-DEM coupling on fluidisation physics (docs/physics/dpm.md §4): a packed bed of
 // 1200 glass spheres (2.5 mm, 2526 kg/m³) in a 40 × 10 mm column with the Ergun drag law.
 //   below U_mf: ΔP = H [150 (1−ε)² μ U/(ε³ d²) + 1.75 (1−ε) ρ U²/(ε³ d)] at the measured ε, ±10 %
 //   above U_mf: ΔP = buoyant bed weight / area, ±3 %
 //   U_mf: where the fixed-bed branch through the measured points meets the measured plateau,
-//         against Ergun's U_mf at the measured ε (REFERENCE.md: compare at the measured ε), ±10 %
+//         against Ergun's U_mf at the measured ε (docs/physics/dpm.md §4: compare at the measured ε), ±10 %
 // Softer springs than a production run (k_n = 2000 N/m; overlaps stay below 1 %) keep it short.
 #include <cmath>
 #include <cstdio>
@@ -111,7 +111,7 @@ TEST_F(PackedBed, ErgunBelowAndBedWeightAboveMinimumFluidisation) {
     const double dp_fluid = dp_raw - rate;
     std::printf("U = 2.00 m/s: <dP> = %.1f Pa, bed momentum rate %.1f Pa, gas-carried %.1f Pa; bed weight/area "
                 "%.1f Pa (%+.2f%%)\n", dp_raw, rate, dp_fluid, weight, 100 * (dp_fluid / weight - 1));
-    std::printf("U_mf: sweep %.3f m/s, Ergun at eps %.4f: %.3f m/s (%+.2f%%), Wen-Yu (REFERENCE.md) 1.263 m/s "
+    std::printf("U_mf: sweep %.3f m/s, Ergun at eps %.4f: %.3f m/s (%+.2f%%), Wen-Yu (docs/physics/dpm.md §4) 1.263 m/s "
                 "(%+.2f%%)\n", umf_sweep, e, umf_ergun, 100 * (umf_sweep / umf_ergun - 1),
                 100 * (umf_sweep / 1.263 - 1));
     EXPECT_NEAR(dp_fluid / weight, 1.0, 0.03);

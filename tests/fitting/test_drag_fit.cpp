@@ -1,4 +1,4 @@
-// Fits against data with known truth (REFERENCE.md §5): recovery within the reported uncertainty,
+// Fits against data with known truth (docs/physics/tfm.md §5): recovery within the reported uncertainty,
 // calibration of that uncertainty over 200 noisy data sets, exact reproduction of BVK, and the
 // autodiff built-in form against the same form written as a muparser expression.
 #include <cmath>

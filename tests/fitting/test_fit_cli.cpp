@@ -70,7 +70,7 @@ TEST(FitCli, JsonObjectAndLawFileUsedByName) {
     ASSERT_EQ(e.status, 0) << e.err;
     const auto ej = nlohmann::json::parse(e.out);
     EXPECT_FALSE(ej["extrapolated"].get<bool>());
-    EXPECT_NEAR(ej["F_d"].get<double>(), 8.28, 0.3);  // BVK: 8.28 at (0.3, 10), REFERENCE.md §2.12
+    EXPECT_NEAR(ej["F_d"].get<double>(), 8.28, 0.3);  // BVK: 8.28 at (0.3, 10), docs/physics/drag.md §2.12
     const CmdResult x = mlf("drag eval fitted:" + law.string() + " --phi 0.65 --re 10 --json");
     EXPECT_TRUE(nlohmann::json::parse(x.out)["extrapolated"].get<bool>());
 }
@@ -157,7 +157,7 @@ TEST(FitCli, CasesRunAndCompareWithData) {
     }
     ASSERT_EQ(rms.size(), 3u);
     // The data are BVK with 3 % noise: BVK deviates by the noise, the fitted law no more than
-    // BVK plus a little, Tenneti by the known 20-30 % finite-Re discrepancy (REFERENCE.md §2.12).
+    // BVK plus a little, Tenneti by the known 20-30 % finite-Re discrepancy (docs/physics/drag.md §2.12).
     EXPECT_NEAR(rms["bvk"], 0.03, 0.012);
     EXPECT_LT(rms["fitted:drag_law"], rms["bvk"] + 0.005);
     EXPECT_GT(rms["tenneti"], 0.10);

@@ -1,4 +1,4 @@
-// Validation of the LBM drag (REFERENCE.md §3): momentum balance, linearity, simple cubic arrays
+// Validation of the LBM drag (docs/physics/lbm.md §3): momentum balance, linearity, simple cubic arrays
 // against Zick & Homsy 1982, tau independence of TRT, order of convergence in d, and divergence
 // detection on both sides of the stability boundary. Small boxes keep each test short.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Two-fluid model against exact results (REFERENCE.md §5): conservation, hydrostatics, bed weight,
+// Two-fluid model against exact results (docs/physics/tfm.md §5): conservation, hydrostatics, bed weight,
 // minimum fluidisation from the drag law's own formula, Haff cooling, failure detection on both
 // sides of the explicit-drag limit, and closure-file coefficients changing a run as the theory says.
 #include <cmath>
@@ -153,7 +153,7 @@ class PressureDrop : public ::testing::TestWithParam<grid::Limiter> {};
 TEST_P(PressureDrop, EqualsBedWeightAboveMinimumFluidisation) {
     // A 0.8 m column, so that the slugs of this narrow bed never reach the top (where the solids
     // would push on the outlet's solids wall and the gas would carry more than the bed).
-    TfmSettings s = column(0.35, "wen_yu", 80);  // about twice Wen–Yu's U_mf (0.18 m/s at ρ_s = 2500, REFERENCE.md §5)
+    TfmSettings s = column(0.35, "wen_yu", 80);  // about twice Wen–Yu's U_mf (0.18 m/s at ρ_s = 2500, docs/physics/tfm.md §5)
     s.numerics.convection = GetParam();
     TfmSolver solver = settled_bed(s);
     solver.advance_to(0.7);
@@ -265,7 +265,7 @@ Cooling homogeneous_cooling(const TfmSettings& base, double ux, double uz) {
 TEST(TfmValidation, PeriodicBoxWithoutGasCoolsByHaffsLaw) {
     // 8 × 8 cells of 5 mm, periodic in x and z, solids translating at (0.5, −0.3) m/s.
     const Cooling c = homogeneous_cooling(testing::periodic_box(8, 0.04), 0.5, -0.3);
-    EXPECT_NEAR(c.t0, 0.0157, 5e-5);  // REFERENCE.md §5: 15.7 ms
+    EXPECT_NEAR(c.t0, 0.0157, 5e-5);  // docs/physics/tfm.md §5: 15.7 ms
     RecordProperty("theta_t0_over_haff", std::to_string(c.theta_t0 / (0.01 / 4)));
     RecordProperty("theta_3t0_over_haff", std::to_string(c.theta_3t0 / (0.01 / 16)));
     EXPECT_LT(rel(c.theta_t0, 0.01 / 4), 0.02);

@@ -44,7 +44,7 @@ TEST(Cli, DragEvalJsonHasTheKeys) {
     ASSERT_EQ(r.status, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out);
     for (const char* key : {"law", "phi", "re", "F_d", "F_t", "extrapolated"}) EXPECT_TRUE(j.contains(key)) << key;
-    EXPECT_NEAR(j["F_d"].get<double>(), 5.13, 0.005);  // REFERENCE.md §2.12
+    EXPECT_NEAR(j["F_d"].get<double>(), 5.13, 0.005);  // docs/physics/drag.md §2.12
     EXPECT_NEAR(j["F_t"].get<double>(), 5.13 / 0.8, 0.01);
     EXPECT_FALSE(j["extrapolated"].get<bool>());
 }

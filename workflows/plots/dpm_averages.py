@@ -1,5 +1,5 @@
 """Time-averaged fields of a CFD-DEM run (averages.h5 of dpm/scene_recorder.cpp) in the form of
-the seed paper's Fig. 3c-d and Fig. 6: the mean solids fraction, the mean solids mass flux as
+Deen et al.'s (2006) Fig. 3c-d and Fig. 6: the mean solids fraction, the mean solids mass flux as
 arrows, and the granular temperature per cell in both definitions (ensemble: about the
 instantaneous cell mean; single-particle: about the time-mean cell velocity, which includes the
 bubble-driven motion), each with the bin bias of the resolved velocity gradient removed.

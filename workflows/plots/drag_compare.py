@@ -232,7 +232,7 @@ def main(run_dir, bench_json=None):
     data = read_data(run_dir)
     eps2 = lambda r: (1 - float(r["phi"])) ** 2  # noqa: E731
 
-    # The seed paper's Fig. 2 form: F_d (1-phi)^2 against phi at Re = 1.
+    # Deen et al.'s (2006) Fig. 2 form: F_d (1-phi)^2 against phi at Re = 1.
     fig, ax = plt.subplots()
     for (law, re), rows in group(by_phi, "law", "re").items():
         if float(re) != 1.0:
@@ -244,7 +244,7 @@ def main(run_dir, bench_json=None):
     plot_data(ax, [r for r in data if same(r["re_group"], "1")], "phi", lambda r: float(r["F_d"]) * eps2(r),
               lambda r: float(r["sigma_F_d"]) * eps2(r))
     ax.set_ylabel(r"$F_d\,(1-\phi)^2$ [-]")
-    ax.set_title(r"Normalised drag times porosity squared, Re = 1 (seed paper Fig. 2 form)")
+    ax.set_title(r"Normalised drag times porosity squared, Re = 1 (Deen et al. 2006, Fig. 2 form)")
     ax.legend(ncol=2, title="faint: outside the law's validity range", title_fontsize=7)
     mlfplot.save(fig, os.path.join(plots, "fig2_drag_eps2_re1.png"))
 

@@ -96,8 +96,8 @@ def wall_times(run_dir):
 
 
 # Sangani & Acrivos (1982) series for Stokes flow through simple-cubic arrays, K = F_t = sum q_s chi^s,
-# chi = (phi/(pi/6))^(1/3); coefficients as listed in REFERENCE.md section 3 (the waLBerla drag tests).
-# Within 0.1 % of Zick & Homsy up to phi = 0.216; used below phi = 0.25 only.
+# chi = (phi/(pi/6))^(1/3); coefficients as listed in docs/physics/lbm.md §3 (the waLBerla drag
+# tests). Within 0.1 % of Zick & Homsy up to phi = 0.216; used below phi = 0.25 only.
 SANGANI_ACRIVOS_Q = [
     1.000000, 1.418649, 2.012564, 2.331523, 2.564809, 2.584787, 2.873609, 3.340163, 3.536763, 3.504092,
     3.253622, 2.689757, 2.037769, 1.809341, 1.877347, 1.534685, 0.9034708, 0.2857896, -0.5512626, -1.278724,

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Times the settled seed-scale bed (dpm/benchmark.hpp, packed_bed) in mlf and in LIGGGHTS
-# (Debian's `liggghts` package, installed here on demand) on the same bed, at 1 and 2
+# Times the settled full-scale bed of Deen et al. (2006) (dpm/benchmark.hpp, packed_bed) in mlf and
+# in LIGGGHTS (Debian's `liggghts` package, installed here on demand) on the same bed, at 1 and 2
 # threads/ranks, and prints particle-steps per second and the ratio mlf/LIGGGHTS.
 # mlf settles the bed once and writes it as a LIGGGHTS data file; both codes then restart it at
 # rest with e_n = 0.97, relax RELAX steps and time STEPS steps.

@@ -1,11 +1,11 @@
 #pragma once
-// bvk_like: the Beetstra–van der Hoef–Kuipers (2007) law (REFERENCE.md §2.7, closures/drag/bvk.hpp)
+// bvk_like: the Beetstra–van der Hoef–Kuipers (2007) law (docs/physics/drag.md §2.7, closures/drag/bvk.hpp)
 // with its coefficients free. Native F_d, superficial Re:
 //   F_d = a_carman φ/(1−φ)² + (1−φ)² (1 + b_sqrt √φ)
 //       + [c_inertia Re / (24 (1−φ)²)] · [1/(1−φ) + d_phi φ(1−φ) + e_re Re^(−p_re)]
 //                                    / [1 + 10^(h_phi φ) Re^(−(1 + k_phi φ)/2)]
 // Published values: a 10, b 1.5, c 0.413, d 3, e 8.4, p 0.343, h 3, k 4 (the exponent is
-// −(1+4φ)/2, REFERENCE.md §1 trap 3). Reference: Beetstra, van der Hoef & Kuipers, AIChE J.
+// −(1+4φ)/2, docs/physics/conventions.md §1 trap 3). Reference: Beetstra, van der Hoef & Kuipers, AIChE J.
 // 53:489 (2007). By default the five multiplicative coefficients are free and the exponents fixed.
 #include <array>
 #include <cmath>

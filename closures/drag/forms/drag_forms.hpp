@@ -1,6 +1,6 @@
 #pragma once
 // The parametric drag forms a fit can start from, resolved by name once into a std::variant
-// (DESIGN.md §2). Each form evaluates F_d(φ, Re; p) for any scalar (double, ceres::Jet), with p
+// (docs/design.md §2). Each form evaluates F_d(φ, Re; p) for any scalar (double, ceres::Jet), with p
 // every parameter of the form in its declared order.
 #include <optional>
 #include <span>

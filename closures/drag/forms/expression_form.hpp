@@ -3,7 +3,7 @@
 // with muparser (https://beltoforion.de/en/muparser/). muparser is double-only, so fits of an
 // expression use numeric differentiation (fitting/), and the fitted law evaluates in double.
 //
-// Why this lives in closures although DESIGN.md lists muparser for fitting only: a fitted law
+// Why this lives in closures although docs/design.md lists muparser for fitting only: a fitted law
 // `drag = "fitted:LAW.toml"` must evaluate in dpm and tfm, which may not link the fitting module,
 // so the evaluator of a fitted expression belongs with the other closures (closures links
 // muparser::muparser for this alone).

@@ -1,5 +1,5 @@
 #pragma once
-// koch_hill_like: the Koch–Hill review form (REFERENCE.md §2.5, closures/drag/koch_hill.hpp) with
+// koch_hill_like: the Koch–Hill review form (docs/physics/drag.md §2.5, closures/drag/koch_hill.hpp) with
 // its coefficients free. Native F_t, radius-based Re (hence the ½):
 //   F0 = [1 + c_sqrt √(φ/2) + c_log φ ln φ + c_lin φ] / [1 + d1 φ + d2 φ² + d3 φ³]   (φ < 0.4)
 //   F0 = c_dense φ/(1−φ)³                                                       (φ ≥ 0.4)

@@ -1,5 +1,5 @@
 #pragma once
-// tenneti_like: the Tenneti–Garg–Subramaniam (2011) law (REFERENCE.md §2.8,
+// tenneti_like: the Tenneti–Garg–Subramaniam (2011) law (docs/physics/drag.md §2.8,
 // closures/drag/tenneti.hpp) with its coefficients free. Native F_t (includes the mean pressure
 // drag), Re_m = project Re:
 //   F_t = (1 + a_isol Re^p_isol)/(1−φ)³ + b_phi φ/(1−φ)³ + c_cbrt φ^(1/3)/(1−φ)⁴
