@@ -330,10 +330,7 @@ PointResult run_point(const CampaignPoint& pt, const CampaignSettings& s, double
     };
     const auto run_one = [&](const DragPointSpec& spec, const LatticeSizing& sz, const SphereArray& array) {
         RealisationResult rr = run_realisation(spec, sz, array);
-        if (!rr.converged && !spec.allow_unconverged)
-            throw SolverError(fmt::format("LBM drag did not reach steady state in {} steps (relative change of F_d "
-                                          "above {} per {} steps): raise max_steps or tau, or allow unconverged results",
-                                          spec.max_steps, spec.tolerance, spec.check_interval));
+        require_converged(rr, spec);
         r.converged = r.converged && rr.converged;
         r.steps += rr.steps;
         return rr;

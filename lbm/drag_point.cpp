@@ -189,6 +189,13 @@ private:
 }
 }  // namespace
 
+void require_converged(const RealisationResult& r, const DragPointSpec& spec) {
+    if (!r.converged && !spec.allow_unconverged)
+        throw SolverError(fmt::format("LBM drag did not reach steady state in {} steps (relative change of F_d "
+                                      "above {} per {} steps): raise max_steps or tau, or allow unconverged results",
+                                      spec.max_steps, spec.tolerance, spec.check_interval));
+}
+
 RealisationResult run_realisation(const DragPointSpec& s, const LatticeSizing& z, const SphereArray& array) {
     Timer timer;
     RealisationResult r;
@@ -293,10 +300,7 @@ DragResult run_drag_point(const DragPointSpec& spec) {
         RealisationResult r = run_realisation(out.spec, z, array);
         spdlog::info("lbm: realisation {}: F_d={:.6g} Re={:.4g} steps={} converged={} balance={:.2e} {:.1f}s", k, r.F_d,
                      r.re, r.steps, r.converged, r.balance_error, r.wall_s);
-        if (!r.converged && !spec.allow_unconverged)
-            throw SolverError(fmt::format("LBM drag did not reach steady state in {} steps (relative change of F_d "
-                                          "above {} per {} steps): raise max_steps or tau, or allow unconverged results",
-                                          spec.max_steps, spec.tolerance, spec.check_interval));
+        require_converged(r, spec);
         out.converged = out.converged && r.converged;
         out.steps += r.steps;
         sum += r.F_d;

@@ -97,6 +97,8 @@ DragResult run_drag_point(const DragPointSpec& spec);
 
 // One realisation on a given array (used by run_drag_point and by the tests).
 RealisationResult run_realisation(const DragPointSpec& spec, const LatticeSizing& sizing, const SphereArray& array);
+// SolverError saying what to change when `r` did not reach steady state and `spec` does not allow that.
+void require_converged(const RealisationResult& r, const DragPointSpec& spec);
 SphereArray make_array(const DragPointSpec& spec, const LatticeSizing& sizing, int realisation);
 
 }  // namespace mlf::lbm
