@@ -48,8 +48,10 @@ std::vector<std::filesystem::path> run_plot_script(const std::string& script, co
     std::vector<std::filesystem::path> files;
     std::istringstream lines(output);
     std::string line;
-    while (std::getline(lines, line))
-        if (line.size() > 4 && line.substr(line.size() - 4) == ".png") files.emplace_back(line);
+    while (std::getline(lines, line)) {
+        if (line.rfind("chart layout:", 0) == 0) spdlog::warn("{}", line);  // mlfplot.check_layout
+        else if (line.size() > 4 && line.substr(line.size() - 4) == ".png") files.emplace_back(line);
+    }
     return files;
 }
 

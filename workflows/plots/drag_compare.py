@@ -216,7 +216,7 @@ def fit_band_chart(curves_rows, data, plots, styles, x_key, panel_key, data_grou
             ax.set_ylim(-40, 40)
         for ax in axes[:, 0]:
             ax.set_ylabel(f"F_d / F_d({fit}) − 1 [%]")
-        axes[0][0].legend(fontsize=7)
+        mlfplot.legend_right(fig, axes[0][0], fontsize=7)
         fig.suptitle(f"Laws and data relative to {fit}, on its ±1σ band from the parameter covariance\n"
                      "(grey background: outside its table's hull)", fontsize=10)
         name = "fit_band_" + "".join(c if c.isalnum() else "_" for c in fit) + suffix + ".png"
@@ -245,7 +245,7 @@ def main(run_dir, bench_json=None):
               lambda r: float(r["sigma_F_d"]) * eps2(r))
     ax.set_ylabel(r"$F_d\,(1-\phi)^2$ [-]")
     ax.set_title(r"Normalised drag times porosity squared, Re = 1 (Deen et al. 2006, Fig. 2 form)")
-    ax.legend(ncol=2, title="faint: outside the law's validity range", title_fontsize=7)
+    mlfplot.legend_right(fig, ax, title="faint: outside the\nlaw's validity range", title_fontsize=7, fontsize=7)
     mlfplot.save(fig, os.path.join(plots, "fig2_drag_eps2_re1.png"))
 
     # F_d against phi, one chart per Re.
@@ -263,7 +263,8 @@ def main(run_dir, bench_json=None):
         ax.set_xlabel(r"solid fraction $\phi$ [-]")
         ax.set_ylabel(r"$F_d = f_d/(3\pi\mu d U_s)$ [-]")
         ax.set_title(f"Drag-only normalised force against solid fraction, Re = {re}")
-        ax.legend(ncol=2, title="faint: outside the law's validity range", title_fontsize=7)
+        mlfplot.legend_right(fig, ax, title="faint: outside the\nlaw's validity range", title_fontsize=7,
+                             fontsize=7)
         mlfplot.save(fig, os.path.join(plots, f"drag_vs_phi_re{re}.png"))
 
     # F_d against Re at fixed phi: one panel per phi.
@@ -287,7 +288,8 @@ def main(run_dir, bench_json=None):
         ax.set_xlabel("Re = ρ d U_s / μ [-]")
         ax.set_ylabel(r"$F_d$ [-]")
         ax.set_title(f"φ = {phi}")
-    axes[0][0].legend(ncol=1, fontsize=7)
+    mlfplot.legend_right(fig, axes[0][0], title="faint: outside the\nlaw's validity range", title_fontsize=7,
+                         fontsize=7)
     fig.suptitle("Drag-only normalised force against Reynolds number")
     mlfplot.save(fig, os.path.join(plots, "drag_vs_re.png"))
 

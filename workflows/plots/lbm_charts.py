@@ -29,14 +29,15 @@ def error_cost(d):
             t = [float(r["wall_s"]) for r in pts]
             e = [abs(float(r["error"])) * 100 for r in pts]
             ax.loglog(t, e, marker="o", label=f"{coll.upper()} + {bnd}", **mlfplot.style_for(k))
-            for r, x, y in zip(pts, t, e):
-                ax.annotate(r["d"], (x, y), fontsize=6, xytext=(2, 2), textcoords="offset points")
+            if (coll, bnd) == ("trt", "cli"):  # the d of a point: the same on every curve
+                for r, x, y in zip(pts, t, e):
+                    ax.annotate(f"d = {r['d']}", (x, y), fontsize=7, xytext=(3, -10), textcoords="offset points")
             k += 1
     ax.axhline(1.0, color="grey", lw=0.8)
     ax.set_xlabel("wall time per point [s] (1 thread, shared 2-core VM)")
     ax.set_ylabel("|F_t / K_ZH - 1| [%]")
-    ax.set_title("SC array, phi = 0.343, Stokes flow: drag error vs cost (labels: d)")
-    ax.legend()
+    ax.set_title("SC array, phi = 0.343, Stokes flow: drag error vs cost (labels: d on TRT + CLI)")
+    mlfplot.legend_right(fig, ax)
     mlfplot.save(fig, os.path.join(d, "lbm_error_cost.png"))
 
 
@@ -54,7 +55,7 @@ def stability(d):
         ax.set_xlabel("tau - 1/2")
         ax.set_title(f"{coll.upper()}: SC phi = 0.2, d = 8")
     axes[0].set_ylabel("Re")
-    axes[1].legend()
+    mlfplot.legend_right(fig, axes[1])
     mlfplot.save(fig, os.path.join(d, "lbm_stability.png"))
 
 

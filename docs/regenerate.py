@@ -1,0 +1,174 @@
+"""Regenerates the charts and tables of docs/ from the data committed beside them.
+
+usage (from the repository root, Debian's python3 with matplotlib):
+  /usr/bin/python3 docs/regenerate.py          redraw every chart listed below and rewrite every
+                                               generated table in the pages
+  /usr/bin/python3 docs/regenerate.py --check  only compare each generated table with its data; exit 1
+                                               naming the page and the block that disagree (a ctest)
+
+A generated table sits in a page between
+  <!-- generated: NAME (docs/regenerate.py) -->
+  <!-- end generated -->
+and NAME is one of TABLES below. Charts are drawn by the plot scripts of workflows/plots/ from the
+data folder named in CHARTS; the data is what the page's command wrote (the page gives the command).
+"""
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PLOTS = os.path.join(ROOT, "workflows", "plots")
+
+
+def read(path):
+    with open(os.path.join(ROOT, path), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def markdown(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def pct(x, digits=3):
+    """Signed percentage with `digits` significant figures, as the pages quote errors."""
+    v = 100.0 * float(x)
+    if v == 0.0:
+        return "0"
+    mag = len(str(int(abs(v)))) if abs(v) >= 1 else 0
+    return f"{v:+.{max(digits - mag, 0)}f}"
+
+
+# ---- tables ---------------------------------------------------------------------------------------
+
+def lbm_error_cost():
+    rows = read("docs/validation/lbm_error_cost.csv")
+    cols = [("trt", "bounce_back", "TRT+BB"), ("trt", "cli", "TRT+CLI"), ("trt", "bouzidi", "TRT+Bouzidi"),
+            ("bgk", "bounce_back", "BGK+BB"), ("bgk", "cli", "BGK+CLI"), ("bgk", "bouzidi", "BGK+Bouzidi")]
+    by = {(r["collision"], r["boundary"], r["d"]): r for r in rows}
+    ds = sorted({r["d"] for r in rows}, key=float)
+    body = []
+    for d in ds:
+        line = [d] + [pct(by[(c, b, d)]["error"]) for c, b, _ in cols]
+        line.append(f"{float(by[('trt', 'cli', d)]['wall_s']):.3g}")
+        body.append(line)
+    return markdown(["d"] + [name for _, _, name in cols] + ["wall s (TRT+CLI)"], body)
+
+
+def lbm_stability(collision):
+    def table():
+        rows = [r for r in read("docs/validation/lbm_stability.csv") if r["collision"] == collision]
+        taus = sorted({r["tau"] for r in rows}, key=float)
+        res = sorted({r["re"] for r in rows}, key=float)
+        by = {(r["tau"], r["re"]): r for r in rows}
+
+        def cell(r):
+            if r["status"] == "stable" and r["converged"] == "False":
+                return "stable (not steady)"
+            return r["status"]
+
+        body = [[t] + [cell(by[(t, re)]) for re in res] for t in taus]
+        return markdown([f"{collision.upper()} τ \\ Re"] + res, body)
+    return table
+
+
+def fit_deviation_summary():
+    rows = read("docs/fitting/data/deviation_summary.csv")
+    rows.sort(key=lambda r: float(r["rms_rel_deviation"]))
+    body = [[r["law"], f"{100 * float(r['rms_rel_deviation']):.2f} %", f"{100 * float(r['max_rel_deviation']):.2f} %",
+             f"{100 * float(r['mean_rel_deviation']):+.2f} %", r["n_extrapolated"]] for r in rows]
+    return markdown(["law", "RMS deviation", "max deviation", "mean deviation", "points outside law's range"], body)
+
+
+TABLES = {
+    "lbm_error_cost": lbm_error_cost,
+    "lbm_stability_bgk": lbm_stability("bgk"),
+    "lbm_stability_trt": lbm_stability("trt"),
+    "fit_deviation_summary": fit_deviation_summary,
+}
+
+# ---- charts: (plot script, its arguments with {data} for a scratch copy of the data folder,
+#               data folder, {chart written by the script, relative to {data}: destination}) ---------
+CHARTS = [
+    ("lbm_charts.py", ["{data}"], "docs/validation",
+     {"lbm_error_cost.png": "docs/validation/img/lbm_error_cost.png",
+      "lbm_stability.png": "docs/validation/img/lbm_stability.png"}),
+    ("drag_compare.py", ["{data}", os.path.join(ROOT, "cases/data/drag_law_bench.json")], "docs/fitting/data",
+     {"plots/drag_vs_phi_re100.png": "docs/fitting/drag_vs_phi_re100.png",
+      "plots/fig2_drag_eps2_re1.png": "docs/fitting/fig2_drag_eps2_re1.png",
+      "plots/drag_vs_re.png": "docs/fitting/drag_vs_re.png",
+      "plots/deviation_map.png": "docs/fitting/deviation_map.png",
+      "plots/speed_accuracy.png": "docs/fitting/speed_accuracy.png"}),
+]
+
+BLOCK = re.compile(r"(<!-- generated: (\w+) \(docs/regenerate\.py\) -->\n)(.*?)(<!-- end generated -->)", re.S)
+
+
+def pages():
+    for base, _, files in os.walk(os.path.join(ROOT, "docs")):
+        for f in files:
+            if f.endswith(".md"):
+                yield os.path.join(base, f)
+    yield os.path.join(ROOT, "README.md")
+
+
+def tables(check):
+    bad = []
+    for page in pages():
+        with open(page, encoding="utf-8") as f:
+            text = f.read()
+
+        def replace(m):
+            name = m.group(2)
+            if name not in TABLES:
+                bad.append(f"{os.path.relpath(page, ROOT)}: unknown generated block '{name}'")
+                return m.group(0)
+            new = TABLES[name]() + "\n"
+            if new != m.group(3):
+                bad.append(f"{os.path.relpath(page, ROOT)}: table '{name}' disagrees with its data")
+            return m.group(1) + new + m.group(4)
+
+        out = BLOCK.sub(replace, text)
+        if not check and out != text:
+            tmp = page + ".tmp"
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(out)
+            os.replace(tmp, page)
+            print(os.path.relpath(page, ROOT))
+    return bad
+
+
+def charts():
+    for script, args, data, outputs in CHARTS:
+        with tempfile.TemporaryDirectory() as tmp:
+            scratch = os.path.join(tmp, "data")
+            shutil.copytree(os.path.join(ROOT, data), scratch)
+            cmd = [sys.executable, os.path.join(PLOTS, script)] + [a.format(data=scratch) for a in args]
+            run = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                                 env=dict(os.environ, MPLBACKEND="Agg"))
+            layout = [line for line in run.stderr.splitlines() if line.startswith("chart layout:")]
+            if run.returncode != 0 or layout:
+                sys.stderr.write(run.stderr)
+                sys.exit(f"regenerate: {script} failed" if run.returncode else
+                         f"regenerate: {script} breaks the chart rules (above); nothing copied")
+            for made, dest in outputs.items():
+                src = os.path.join(scratch, made)
+                if not os.path.exists(src):
+                    sys.exit(f"regenerate: {script} did not write {made}")
+                shutil.copyfile(src, os.path.join(ROOT, dest))
+                print(dest)
+
+
+if __name__ == "__main__":
+    check = "--check" in sys.argv[1:]
+    problems = tables(check)
+    if check:
+        for p in problems:
+            print(p, file=sys.stderr)
+        sys.exit(1 if problems else 0)
+    charts()
