@@ -75,6 +75,11 @@ ContactCoefficients make_coefficients(const MaterialPairParams& p, double m_eff,
     c.mu = p.friction;
     c.mu_r = p.rolling_friction;
     c.eta_t_ratio = p.eta_t_ratio;
+    if (f.cohesion == CohesionKind::VanDerWaals) {
+        c.vdw_ar6 = p.hamaker * r_eff / 6.0;
+        c.vdw_s_min = model.vdw_min_separation;
+        c.vdw_s_cut = model.vdw_cutoff;
+    }
     if (f.normal == NormalKind::Linear) {
         c.k_n = p.k_n;
         c.eta_n = damping_from_restitution(p.k_n, m_eff, p.e_n, model.end);
@@ -120,7 +125,16 @@ ContactTable::ContactTable(const std::vector<Species>& species, const std::vecto
     if (hertz && !(model.impact_speed > 0.0))
         throw InputError(fmt::format("contact: impact_speed = {} m/s must be positive (it sets the Hertz collision time)",
                                      model.impact_speed));
+    if (families_.cohesion == CohesionKind::VanDerWaals &&
+        (!(model.vdw_min_separation > 0.0) || !(model.vdw_cutoff > model.vdw_min_separation)))
+        throw InputError(fmt::format("contact: cohesion \"van_der_waals\" needs 0 < vdw_min_separation < vdw_cutoff "
+                                     "(given {} m and {} m)",
+                                     model.vdw_min_separation, model.vdw_cutoff));
     for (const auto& [names, params] : pairs) {
+        if (!(params.hamaker >= 0.0) || !(params.hamaker <= 1e-17))
+            throw InputError(fmt::format("contact ({}, {}): hamaker = {} J is outside [0, 1e-17] J (Hamaker constants "
+                                         "of solids in air are 1e-21 to 1e-18 J)",
+                                         names.first, names.second, params.hamaker));
         if (!hertz && !(params.k_n > 0.0))
             throw InputError(fmt::format("contact ({}, {}): k_n = {} N/m must be positive", names.first,
                                          names.second, params.k_n));
@@ -155,6 +169,12 @@ ContactTable::ContactTable(const std::vector<Species>& species, const std::vecto
         families_.tangential = TangentialKind::None;
     if (families_.rolling == RollingKind::Constant && all_zero(&ContactCoefficients::mu_r))
         families_.rolling = RollingKind::None;
+    if (families_.cohesion == CohesionKind::VanDerWaals && all_zero(&ContactCoefficients::vdw_ar6))
+        families_.cohesion = CohesionKind::None;
+}
+
+double ContactTable::cohesion_range() const {
+    return families_.cohesion == CohesionKind::VanDerWaals ? choice_.vdw_cutoff : 0.0;
 }
 
 double ContactTable::min_collision_time() const {

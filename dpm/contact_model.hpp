@@ -49,6 +49,7 @@ struct MaterialPairParams {
     double youngs_modulus = 6.3e10;  // Pa (normal "hertz"; soda-lime glass)
     double poisson_ratio = 0.25;     // (normal "hertz")
     double rolling_friction = 0.0;   // μ_r (rolling "constant")
+    double hamaker = 0.0;            // J, Hamaker constant of the pair (cohesion "van_der_waals")
 };
 
 // The model of a table: family names, contact end, and the impact speed at which the Hertz
@@ -57,6 +58,10 @@ struct ContactModelChoice {
     ContactModelNames names;
     ContactEnd end = ContactEnd::Overlap;
     double impact_speed = 1.0;  // m/s
+    // cohesion "van_der_waals": the gap below which the force is capped and the gap from which it is
+    // dropped (dpm/contact/cohesion_van_der_waals.hpp)
+    double vdw_min_separation = 4e-10;  // m
+    double vdw_cutoff = 1e-6;           // m
 };
 
 // Damping η_n for restitution e (0 < e ≤ 1) and the collision duration, for either definition.
@@ -85,6 +90,9 @@ public:
     // The families the engine runs: as named, except that a family whose coefficient is zero for
     // every pair (Coulomb with friction 0, constant rolling with rolling_friction 0) is "none".
     const ContactFamilies& families() const { return families_; }
+    // The gap across which the cohesion family still acts (0 unless "van_der_waals"): the
+    // neighbour list reaches that far beyond contact.
+    double cohesion_range() const;
     // Shortest collision time over every pair in use (sets the time step).
     double min_collision_time() const;
     // "t_c = ... s" with, for Hertz, the impact speed it refers to (for messages).

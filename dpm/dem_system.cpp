@@ -60,7 +60,7 @@ void DemSystem::set_time(double t) {
 void DemSystem::configure_list() {
     double d_max = 0.0;
     for (const auto& s : species_) d_max = std::max(d_max, s.diameter);
-    list_.configure(settings_.skin_fraction * d_max, d_max, domain_, p_.size());
+    list_.configure(settings_.skin_fraction * d_max, d_max, domain_, p_.size(), contacts_.cohesion_range());
 }
 
 void DemSystem::rebuild_list() {
@@ -290,6 +290,7 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
                             double& max_overlap, std::size_t begin, std::size_t end, Obs& obs) {
     using N = typename Model::Normal;
     using T = typename Model::Tangential;
+    using C = typename Model::Cohesion;
     constexpr bool history = !std::is_same_v<T, TangentialNone>;
     constexpr bool rolling = !std::is_same_v<typename Model::Rolling, RollingNone>;
     const Particles& p = p_;
@@ -332,6 +333,20 @@ void DemSystem::pair_forces(double* fx, double* fy, double* fz, double* tx, doub
                     if constexpr (Obs::active)
                         obs.tangential += T::energy(N::tangential_stiffness(row[p.species[b]], 0.0), h);
                     h[0] = h[1] = h[2] = 0.0;
+                }
+                if constexpr (C::acts_across_gap) {  // attraction across the gap, along the centre line
+                    const double dist = std::sqrt(r2);
+                    const double fc = C::force(row[p.species[b]], sum - dist);
+                    if (fc > 0.0) {
+                        const double k = fc / dist;  // on a: +fc n, n = r/|r| from a to b
+                        fxa += k * rx, fya += k * ry, fza += k * rz;
+                        fx[b] -= k * rx, fy[b] -= k * ry, fz[b] -= k * rz;
+                        if constexpr (Obs::active) {
+                            const double r[3] = {rx, ry, rz};
+                            for (int i = 0; i < 3; ++i)
+                                for (int j = 0; j < 3; ++j) obs.w[3 * i + j] -= r[i] * k * r[j];
+                        }
+                    }
                 }
                 continue;
             }
@@ -387,6 +402,7 @@ template <class Model, class Obs>
 void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
     using N = typename Model::Normal;
     using T = typename Model::Tangential;
+    using C = typename Model::Cohesion;
     constexpr bool history = !std::is_same_v<T, TangentialNone>;
     constexpr bool rolling = !std::is_same_v<typename Model::Rolling, RollingNone>;
     Particles& p = p_;
@@ -394,7 +410,7 @@ void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
     const double dt = dt_;
     const auto lo = domain_.lo, hi = domain_.hi;
     const bool wall_axis[3] = {domain_.walls(0), domain_.walls(1), domain_.walls(2)};
-    const double near = list_.skin();
+    const double near = list_.skin() + list_.reach();
     const double* pv[6] = {pred_[0].data(), pred_[1].data(), pred_[2].data(),
                            pred_[3].data(), pred_[4].data(), pred_[5].data()};
     double* wh = wall_history_.data();
@@ -413,6 +429,12 @@ void DemSystem::wall_forces(double& max_overlap, Obs& obs) {
                 if constexpr (history) {
                     if constexpr (Obs::active) o.tangential += T::energy(N::tangential_stiffness(c, 0.0), h);
                     h[0] = h[1] = h[2] = 0.0;
+                }
+                if constexpr (C::acts_across_gap) {  // attraction towards the wall across the gap
+                    const double fc = C::force(c, r - gap);
+                    if (axis == 0) p.fx[i] += (w % 2 == 0) ? -fc : fc;
+                    else if (axis == 1) p.fy[i] += (w % 2 == 0) ? -fc : fc;
+                    else p.fz[i] += (w % 2 == 0) ? -fc : fc;
                 }
                 continue;
             }

@@ -28,12 +28,14 @@ namespace {
 std::unique_ptr<CfdDem> make_scene_cfd(const DpmScene& s) {
     std::vector<Species> species;
     for (const auto& sp : s.species) species.push_back(Species{sp.name, sp.diameter, sp.density, 0});
-    const MaterialPairParams pp{s.k_n,           s.e_n,          s.k_t_ratio,       s.eta_t_ratio,
+    MaterialPairParams pp{s.k_n,           s.e_n,          s.k_t_ratio,       s.eta_t_ratio,
                                 s.friction,      s.youngs_modulus, s.poisson_ratio, s.rolling_friction};
     MaterialPairParams pw = pp;
     pw.e_n = s.e_w, pw.friction = s.friction_w;
-    ContactTable table(species, {"particle"}, {{{"particle", "particle"}, pp}, {{"particle", "wall"}, pw}},
-                       ContactModelChoice{s.contact_model, s.contact_end, s.impact_speed});
+    pp.hamaker = s.hamaker, pw.hamaker = s.hamaker_w;
+    ContactModelChoice model{s.contact_model, s.contact_end, s.impact_speed};
+    model.vdw_min_separation = s.vdw_min_separation, model.vdw_cutoff = s.vdw_cutoff;
+    ContactTable table(species, {"particle"}, {{{"particle", "particle"}, pp}, {{"particle", "wall"}, pw}}, model);
     DemSettings dem;
     dem.box_lo = {0, 0, 0};
     dem.box_hi = s.box;

@@ -94,6 +94,14 @@ void add_dpm_schema(CaseSchema& schema) {
     c.key("max_overlap", ValueType::Real, "overlap / diameter that stops the run").default_value(0.05).min(0.0, false).max(0.5);
     c.key("skin", ValueType::Real, "Verlet skin / largest diameter").default_value(0.2).min(0.01).max(2.0);
     add_contact_family_keys(c);
+    c.key("hamaker", ValueType::Real, "particle-particle Hamaker constant (cohesion = \"van_der_waals\")")
+        .units("J").default_value(0.0).min(0.0).max(1e-17);
+    c.key("hamaker_w", ValueType::Real, "particle-wall Hamaker constant (cohesion = \"van_der_waals\")")
+        .units("J").default_value(0.0).min(0.0).max(1e-17);
+    c.key("vdw_min_separation", ValueType::Real, "gap below which the van der Waals force is capped")
+        .units("m").default_value(4e-10).min(1e-11).max(1e-8);
+    c.key("vdw_cutoff", ValueType::Real, "gap from which the van der Waals force is dropped")
+        .units("m").default_value(1e-6).min(1e-9).max(1e-4);
 
     TableSpec& g = t.table("gas", "volume-averaged gas phase");
     g.key("rho", ValueType::Real, "gas density").units("kg/m^3").default_value(1.2).min(0.0, false).max(1e4);
@@ -176,6 +184,11 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
     s.contact_model = contact_model_names(c);
     s.rolling_friction = c.real("rolling_friction"), s.youngs_modulus = c.real("youngs_modulus");
     s.poisson_ratio = c.real("poisson_ratio"), s.impact_speed = c.real("impact_speed");
+    s.hamaker = c.real("hamaker"), s.hamaker_w = c.real("hamaker_w");
+    s.vdw_min_separation = c.real("vdw_min_separation"), s.vdw_cutoff = c.real("vdw_cutoff");
+    if (!(s.vdw_cutoff > s.vdw_min_separation))
+        throw InputError(fmt::format("[{}] vdw_cutoff = {} m (line {}) must exceed vdw_min_separation = {} m", c.path(),
+                                     s.vdw_cutoff, c.line("vdw_cutoff"), s.vdw_min_separation));
 
     const CaseTable& g = t.table("gas");
     s.gas.density = g.real("rho");

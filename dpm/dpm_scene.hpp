@@ -57,6 +57,8 @@ struct DpmScene {
     ContactEnd contact_end = ContactEnd::Overlap;
     ContactModelNames contact_model;  // families (dpm/contact/model.hpp)
     double rolling_friction = 0.0, youngs_modulus = 6.3e10, poisson_ratio = 0.25, impact_speed = 1.0;
+    double hamaker = 0.0, hamaker_w = 0.0;                // J (cohesion "van_der_waals")
+    double vdw_min_separation = 4e-10, vdw_cutoff = 1e-6;  // m
 
     std::string drag = "ergun_wen_yu_min";
     GasSettings gas;

@@ -9,10 +9,13 @@
 
 namespace mlf::dpm {
 
-void NeighborList::configure(double skin, double max_diameter, const Domain& domain, std::size_t particles) {
+void NeighborList::configure(double skin, double max_diameter, const Domain& domain, std::size_t particles,
+                             double reach) {
     if (!(skin > 0.0)) throw InputError(fmt::format("neighbour skin {} m must be positive", skin));
+    if (!(reach >= 0.0)) throw InputError(fmt::format("neighbour reach {} m must not be negative", reach));
     skin_ = skin;
-    double cell = max_diameter + skin;
+    reach_ = reach;
+    double cell = max_diameter + reach + skin;
     // Never more than ~8 cells per particle: a dilute system (one falling sphere in a tall box)
     // would otherwise clear millions of empty cells at every rebuild.
     double volume = 1.0;
@@ -31,7 +34,7 @@ void NeighborList::configure(double skin, double max_diameter, const Domain& dom
                 throw InputError(fmt::format(
                     "dpm: the periodic box edge {} = {:.4g} m is shorter than 3 (d_max + skin) = {:.4g} m; use a "
                     "larger box (more particles) or a smaller skin",
-                    "xyz"[a], len_[a], 3.0 * (max_diameter + skin)));
+                    "xyz"[a], len_[a], 3.0 * (max_diameter + reach + skin)));
             cell_[a] = len_[a] / nc_[a];  // cells tile the period exactly
         }
     }
@@ -177,7 +180,7 @@ void NeighborList::rebuild(Particles& p, std::vector<double>& wall_history, doub
                                 s.y = static_cast<std::int8_t>(k);
                             }
                         }
-                        const double cut = p.radius[a] + p.radius[b] + skin_;
+                        const double cut = p.radius[a] + p.radius[b] + reach_ + skin_;
                         if (rx * rx + ry * ry + rz * rz < cut * cut) row.push_back({b, s});
                     }
                 }

@@ -1,7 +1,9 @@
 #pragma once
 // Neighbour search: linked cells (cell edge ≥ d_max + skin) build a half Verlet list of every pair
-// closer than r_i + r_j + skin; the list stays valid while no particle has moved more than skin/2
-// since the build (docs/physics/dpm.md §4), which the caller checks with needs_rebuild().
+// closer than r_i + r_j + reach + skin; the list stays valid while no particle has moved more than
+// skin/2 since the build (docs/physics/dpm.md §4), which the caller checks with needs_rebuild().
+// `reach` is the range of a force that acts across a gap (a cohesion family's cut-off; 0 for
+// contact-only models): every pair closer than r_i + r_j + reach is then in the list.
 //
 // A rebuild also sorts the particles by linked cell (spatial locality for the force kernel) and
 // carries each contact's tangential spring ξ over to the new list, so the contact history survives
@@ -26,7 +28,8 @@ namespace mlf::dpm {
 
 class NeighborList {
 public:
-    void configure(double skin, double max_diameter, const Domain& domain, std::size_t particles);
+    void configure(double skin, double max_diameter, const Domain& domain, std::size_t particles,
+                   double reach = 0.0);
 
     // Sorts `p` by cell, rebuilds the list and remaps the pair and wall histories. `p` must be
     // wrapped into the box along periodic axes; `offset` is the Lees–Edwards Δ (0 without shear).
@@ -44,6 +47,7 @@ public:
     const std::vector<ImageShift>& shifts() const { return shifts_; }
     long builds() const { return builds_; }
     double skin() const { return skin_; }
+    double reach() const { return reach_; }
 
     // Checkpoints (dpm/checkpoint.cpp): the list, its histories and the build positions, so a
     // restored run continues bitwise; configure() must have been called with the same settings.
@@ -52,6 +56,7 @@ public:
 
 private:
     double skin_ = 0.0;
+    double reach_ = 0.0;
     double cell_[3] = {0, 0, 0};
     double lo_[3] = {0, 0, 0};
     double len_[3] = {1, 1, 1};

@@ -14,6 +14,9 @@ struct ContactCoefficients {
     double hertz_k = 0, hertz_damping = 0, mindlin_k = 0, eta_t_ratio = 0;
     // rolling "constant" (dpm/contact/rolling_constant.hpp): |M_r| = mu_r R* |F_n|
     double mu_r = 0, r_eff = 0;
+    // cohesion "van_der_waals" (dpm/contact/cohesion_van_der_waals.hpp): f_c = vdw_ar6 / s²,
+    // vdw_ar6 = A R* / 6, s capped below at vdw_s_min, no force from vdw_s_cut on
+    double vdw_ar6 = 0, vdw_s_min = 0, vdw_s_cut = 0;
     double m_eff = 0;
     double t_c = 0;  // collision duration (Hertz: at the characteristic impact speed)
 };

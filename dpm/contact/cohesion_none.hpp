@@ -11,6 +11,7 @@
 namespace mlf::dpm {
 
 struct CohesionNone {
+    static constexpr bool acts_across_gap = false;
     static inline double force(const ContactCoefficients&, double) { return 0.0; }
 };
 

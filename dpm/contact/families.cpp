@@ -50,6 +50,11 @@ const Registry<CohesionKind>& cohesion_families() {
     static const Registry<CohesionKind> r = [] {
         Registry<CohesionKind> g("cohesion contact family");
         g.add({"none", "no cohesion", "", "", ""}, [] { return CohesionKind::None; });
+        g.add({"van_der_waals", "Hamaker van der Waals attraction, Derjaguin limit, capped and cut off",
+               "f_c = A R* / (6 s^2), s_min <= s < s_cut (R* = r for a wall)",
+               "smooth spheres, gaps s << R*, no retardation", "Hamaker 1937, Physica 4:1058; Ye, van der Hoef & "
+               "Kuipers 2004, Powder Technol. 139:129"},
+              [] { return CohesionKind::VanDerWaals; });
         return g;
     }();
     return r;
@@ -101,22 +106,25 @@ ContactModelNames contact_model_names(const CaseTable& t) {
 }
 
 namespace {
-template <bool Clip, class N>
+template <class N, class C>
 ContactModelVariant pick(const ContactFamilies& f) {
     const bool coulomb = f.tangential == TangentialKind::Coulomb;
     const bool rolling = f.rolling == RollingKind::Constant;
     if (coulomb)
-        return rolling ? ContactModelVariant{ContactModel<N, TangentialCoulomb, RollingConstant, CohesionNone>{}}
-                       : ContactModelVariant{ContactModel<N, TangentialCoulomb, RollingNone, CohesionNone>{}};
-    return rolling ? ContactModelVariant{ContactModel<N, TangentialNone, RollingConstant, CohesionNone>{}}
-                   : ContactModelVariant{ContactModel<N, TangentialNone, RollingNone, CohesionNone>{}};
+        return rolling ? ContactModelVariant{ContactModel<N, TangentialCoulomb, RollingConstant, C>{}}
+                       : ContactModelVariant{ContactModel<N, TangentialCoulomb, RollingNone, C>{}};
+    return rolling ? ContactModelVariant{ContactModel<N, TangentialNone, RollingConstant, C>{}}
+                   : ContactModelVariant{ContactModel<N, TangentialNone, RollingNone, C>{}};
+}
+template <class N>
+ContactModelVariant pick(const ContactFamilies& f) {
+    return f.cohesion == CohesionKind::VanDerWaals ? pick<N, CohesionVanDerWaals>(f) : pick<N, CohesionNone>(f);
 }
 }  // namespace
 
 ContactModelVariant make_contact_model(const ContactFamilies& f) {
-    if (f.clip)
-        return f.normal == NormalKind::Linear ? pick<true, NormalLinear<true>>(f) : pick<true, NormalHertz<true>>(f);
-    return f.normal == NormalKind::Linear ? pick<false, NormalLinear<false>>(f) : pick<false, NormalHertz<false>>(f);
+    if (f.clip) return f.normal == NormalKind::Linear ? pick<NormalLinear<true>>(f) : pick<NormalHertz<true>>(f);
+    return f.normal == NormalKind::Linear ? pick<NormalLinear<false>>(f) : pick<NormalHertz<false>>(f);
 }
 
 }  // namespace mlf::dpm
