@@ -33,6 +33,12 @@ KeySpec::KeySpec(std::string name, ValueType type, std::string description)
 
 KeySpec& KeySpec::required() {
     required_ = true;
+    default_.reset();
+    return *this;
+}
+KeySpec& KeySpec::optional() {
+    required_ = false;
+    default_.reset();
     return *this;
 }
 KeySpec& KeySpec::default_value(CaseValue value) {
@@ -68,7 +74,7 @@ KeySpec& KeySpec::choices(std::vector<std::string> allowed) {
     return *this;
 }
 KeySpec& KeySpec::check(std::function<std::string(const CaseValue&)> validator) {
-    validator_ = std::move(validator);
+    validators_.push_back(std::move(validator));
     return *this;
 }
 
@@ -122,7 +128,8 @@ std::string KeySpec::validate(const CaseValue& value) const {
             }
         },
         value);
-    if (problem.empty() && validator_) problem = validator_(value);
+    for (const auto& validator : validators_)
+        if (problem.empty()) problem = validator(value);
     return problem;
 }
 
@@ -144,6 +151,20 @@ TableSpec& TableSpec::table_list(std::string name, std::string description) {
     table_lists_.emplace_back(std::move(name), std::move(description));
     return table_lists_.back();
 }
+TableSpec& TableSpec::renamed(std::string old_name, std::string new_name) {
+    renamed_.insert_or_assign(std::move(old_name), std::move(new_name));
+    return *this;
+}
+const std::string* TableSpec::renamed_to(const std::string& old_name) const {
+    auto it = renamed_.find(old_name);
+    return it == renamed_.end() ? nullptr : &it->second;
+}
+TableSpec& TableSpec::add_table(TableSpec spec) {
+    for (auto& t : tables_)
+        if (t.name() == spec.name()) return t = std::move(spec);
+    tables_.push_back(std::move(spec));
+    return tables_.back();
+}
 TableSpec& TableSpec::open() {
     open_ = true;
     return *this;
@@ -163,6 +184,7 @@ std::vector<std::string> TableSpec::member_names() const {
 TableSpec& CaseSchema::table(std::string name, std::string description) {
     return root_.table(std::move(name), std::move(description)).optional();
 }
+TableSpec& CaseSchema::add(TableSpec spec) { return root_.add_table(std::move(spec)).optional(); }
 
 // ---------------------------------------------------------------- CaseTable
 bool CaseTable::has(const std::string& key) const { return values_.count(key) > 0; }
@@ -332,6 +354,15 @@ struct Reader {
                 for (const auto& ts : spec.tables()) known = known || ts.name() == key;
                 for (const auto& ts : spec.table_lists()) known = known || ts.name() == key;
                 if (!known) {
+                    if (const std::string* now = spec.renamed_to(key)) {
+                        // "[dpm.species] d", without the element index of a table list
+                        std::string base = path;
+                        if (!base.empty() && base.back() == ']') base.erase(base.rfind('['));
+                        const std::string table = base.empty() ? std::string() : "[" + base + "] ";
+                        problem(line, dotted(path, key),
+                                fmt::format("{}{} was renamed to {}{}", table, key, table, *now));
+                        continue;
+                    }
                     const auto names = spec.member_names();
                     problem(line, dotted(path, key),
                             fmt::format("unknown key{}{}", did_you_mean(key, names),

@@ -5,6 +5,7 @@
 // missing required key) with file and line, then throws one InputError before any work starts.
 // The result is a resolved case with every default filled in, independent of the TOML library.
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -34,7 +35,10 @@ class KeySpec {
 public:
     KeySpec(std::string name, ValueType type, std::string description);
 
+    // The key must be given; it has no default.
     KeySpec& required();
+    // The key may be absent and then has no value (CaseTable::has is false); no default.
+    KeySpec& optional();
     KeySpec& default_value(CaseValue value);
     KeySpec& units(std::string units);
     KeySpec& min(double bound, bool inclusive = true);
@@ -43,6 +47,7 @@ public:
     // A list that must hold at least one element.
     KeySpec& non_empty();
     // Extra check on a well-typed value; returns an error message, or "" when the value is fine.
+    // Several checks apply in the order given.
     KeySpec& check(std::function<std::string(const CaseValue&)> validator);
 
     const std::string& name() const { return name_; }
@@ -68,7 +73,7 @@ private:
     bool max_inclusive_ = true;
     std::vector<std::string> choices_;
     bool non_empty_ = false;
-    std::function<std::string(const CaseValue&)> validator_;
+    std::vector<std::function<std::string(const CaseValue&)>> validators_;
 };
 
 class TableSpec {
@@ -83,12 +88,19 @@ public:
     TableSpec& open();
     // Only present when the file has it (default for top-level stage tables).
     TableSpec& optional();
+    // A key that no longer exists: the reader rejects it and names the new key.
+    TableSpec& renamed(std::string old_name, std::string new_name);
+    // Adds a table built elsewhere (a binding's spec, core/case_binding.hpp).
+    TableSpec& add_table(TableSpec spec);
 
     const std::string& name() const { return name_; }
     const std::string& description() const { return description_; }
-    const std::vector<KeySpec>& keys() const { return keys_; }
-    const std::vector<TableSpec>& tables() const { return tables_; }
-    const std::vector<TableSpec>& table_lists() const { return table_lists_; }
+    // Deques: references to keys and sub-tables stay valid while more are declared.
+    const std::deque<KeySpec>& keys() const { return keys_; }
+    const std::deque<TableSpec>& tables() const { return tables_; }
+    const std::deque<TableSpec>& table_lists() const { return table_lists_; }
+    // The new name of a renamed key, or nullptr.
+    const std::string* renamed_to(const std::string& old_name) const;
     bool is_open() const { return open_; }
     bool is_optional() const { return optional_; }
     std::vector<std::string> member_names() const;
@@ -96,9 +108,10 @@ public:
 private:
     std::string name_;
     std::string description_;
-    std::vector<KeySpec> keys_;
-    std::vector<TableSpec> tables_;
-    std::vector<TableSpec> table_lists_;
+    std::deque<KeySpec> keys_;
+    std::deque<TableSpec> tables_;
+    std::deque<TableSpec> table_lists_;
+    std::map<std::string, std::string> renamed_;
     bool open_ = false;
     bool optional_ = false;
 };
@@ -107,6 +120,8 @@ private:
 class CaseSchema {
 public:
     TableSpec& table(std::string name, std::string description);
+    // Adds a top-level table built elsewhere (optional, like every stage table).
+    TableSpec& add(TableSpec spec);
     const TableSpec& root() const { return root_; }
     TableSpec& root() { return root_; }
 
