@@ -1,6 +1,7 @@
 #pragma once
 // The names of an enum's values, written once beside the enum: the case reader takes a choice
 // key's allowed names from it (core/case_binding.hpp), and *_from_string / to_string use it.
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -38,6 +39,14 @@ const std::string& name_of(const EnumNames<E>& names, E value) {
         if (v == value) return n;
     static const std::string unnamed = "?";
     return unnamed;
+}
+
+// The entries of `names` for `values` only (a key that allows part of an enum), in that order.
+template <class E>
+EnumNames<E> only(const EnumNames<E>& names, std::initializer_list<E> values) {
+    EnumNames<E> out;
+    for (E v : values) out.emplace_back(name_of(names, v), v);
+    return out;
 }
 
 }  // namespace mlf

@@ -13,14 +13,14 @@
 
 namespace mlf::dpm {
 
-ContactEnd contact_end_from_string(const std::string& name) {
-    if (name == "overlap") return ContactEnd::Overlap;
-    if (name == "force") return ContactEnd::Force;
-    throw InputError(fmt::format("unknown contact_end '{}'{}; known: overlap, force", name,
-                                 did_you_mean(name, {"overlap", "force"})));
+const EnumNames<ContactEnd>& contact_end_names() {
+    static const EnumNames<ContactEnd> names{{"overlap", ContactEnd::Overlap}, {"force", ContactEnd::Force}};
+    return names;
 }
 
-std::string to_string(ContactEnd end) { return end == ContactEnd::Overlap ? "overlap" : "force"; }
+ContactEnd contact_end_from_string(const std::string& name) { return value_of(contact_end_names(), name, "contact_end"); }
+
+std::string to_string(ContactEnd end) { return name_of(contact_end_names(), end); }
 
 namespace {
 // Schwager & Pöschel: the force-based duration in units of 1/ω₀, for x = β/ω₀ < 1/√2.

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "dpm/contact/coefficients.hpp"
 #include "dpm/contact/model.hpp"
 #include "dpm/particles.hpp"
@@ -36,7 +37,8 @@
 namespace mlf::dpm {
 
 enum class ContactEnd { Overlap, Force };
-ContactEnd contact_end_from_string(const std::string& name);  // "overlap" | "force"
+const EnumNames<ContactEnd>& contact_end_names();  // "overlap", "force"
+ContactEnd contact_end_from_string(const std::string& name);
 std::string to_string(ContactEnd end);
 
 // Parameters of one material pair as a user gives them.

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "closures/drag_law.hpp"
+#include "core/case_binding.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "dpm/contact/families.hpp"
@@ -48,160 +49,118 @@ std::string ramp_check(const CaseValue& v) {
 }
 }  // namespace
 
-void add_dpm_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("dpm", "CFD-DEM (soft spheres + volume-averaged gas): a bed scene");
-    t.key("box", ValueType::RealList, "box width, depth, height (x, y, z)").units("m")
-        .default_value(std::vector<double>{0.15, 0.015, 0.45})
-        .check([](const CaseValue& v) { return positive_list_check(v, 3); });
-    t.key("cells", ValueType::IntegerList, "gas cells along x, y, z (ny = 1: pseudo-2D, one cell through the depth)")
-        .default_value(std::vector<std::int64_t>{15, 1, 45})
-        .check([](const CaseValue& v) { return positive_list_check(v, 3); });
-    t.key("packing", ValueType::Real, "solids fraction that turns a species' bed_height into a count")
-        .default_value(0.6).min(0.05).max(0.64);
-    t.key("fill_spacing", ValueType::Real, "initial lattice pitch / largest diameter").default_value(1.1).min(1.01).max(3.0);
-    t.key("seed", ValueType::Integer, "random seed of the initial placement").default_value(std::int64_t{1}).min(0);
-    t.key("initial_state", ValueType::String,
-          "particles.h5 of an earlier run: start from its last snapshot instead of the lattice (species counts must match)")
-        .default_value(std::string(""));
-    t.key("drag", ValueType::String, "drag law: a closures name (mlf drag list) or fitted:PATH")
-        .default_value(std::string("ergun_wen_yu_min"));
-    t.key("porosity_floor", ValueType::Real, "lowest porosity the coupling passes to the gas (hits are counted)")
-        .default_value(0.25).min(0.01).max(0.5);
-    // One thread by default: below ~10⁴ particles the fork/join of every DEM sub-step costs more
-    // than it saves (a 600-particle bed ran 14x slower on 2 threads of a loaded 2-core machine).
-    t.key("threads", ValueType::Integer, "DEM threads (0: OpenMP default); resume needs the same count")
-        .default_value(std::int64_t{1}).min(0).max(256);
-    t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.5).min(0.0, false).max(1e3);
-
-    TableSpec& sp = t.table_list("species", "particle species (each one lattice-filled from the bottom, mixed)");
-    sp.key("name", ValueType::String, "species name").default_value(std::string("glass"));
-    sp.key("d", ValueType::Real, "diameter").units("m").default_value(2.5e-3).min(1e-6).max(0.1);
-    sp.key("rho", ValueType::Real, "density").units("kg/m^3").default_value(2526.0).min(1.0).max(3e4);
-    sp.key("count", ValueType::Integer, "number of particles (0: from bed_height)").default_value(std::int64_t{0}).min(0).max(5000000);
-    sp.key("bed_height", ValueType::Real, "settled bed height of this species at `packing` (if count = 0)")
-        .units("m").default_value(0.0).min(0.0);
-
-    TableSpec& c = t.table("contact", "soft-sphere contacts: the model composed from families (dpm/contact/) and its coefficients");
-    c.key("k_n", ValueType::Real, "normal spring stiffness").units("N/m").default_value(1e4).min(1e-3).max(1e9);
-    c.key("e_n", ValueType::Real, "particle-particle normal restitution").default_value(0.97).min(0.21).max(1.0);
-    c.key("friction", ValueType::Real, "particle-particle Coulomb friction").default_value(0.1).min(0.0).max(2.0);
-    c.key("e_w", ValueType::Real, "particle-wall normal restitution").default_value(0.97).min(0.21).max(1.0);
-    c.key("friction_w", ValueType::Real, "particle-wall Coulomb friction").default_value(0.1).min(0.0).max(2.0);
-    c.key("k_t_ratio", ValueType::Real, "k_t / k_n").default_value(2.0 / 7.0).min(0.0).max(1.0);
-    c.key("eta_t_ratio", ValueType::Real, "eta_t / eta_n").default_value(0.5).min(0.0).max(1.0);
-    c.key("dt_fraction", ValueType::Real, "DEM step / collision time (at most 0.1)").default_value(0.05).min(0.0, false).max(0.1);
-    c.key("contact_end", ValueType::String, "contact end definition").default_value(std::string("overlap")).choices({"overlap", "force"});
-    c.key("max_overlap", ValueType::Real, "overlap / diameter that stops the run").default_value(0.05).min(0.0, false).max(0.5);
-    c.key("skin", ValueType::Real, "Verlet skin / largest diameter").default_value(0.2).min(0.01).max(2.0);
-    add_contact_family_keys(c);
-
-    TableSpec& g = t.table("gas", "volume-averaged gas phase");
-    g.key("rho", ValueType::Real, "gas density").units("kg/m^3").default_value(1.2).min(0.0, false).max(1e4);
-    g.key("mu", ValueType::Real, "gas viscosity").units("Pa s").default_value(1.8e-5).min(0.0, false).max(1.0);
-    g.key("dt", ValueType::Real, "gas time step (the DEM sub-steps divide it)").units("s").default_value(1e-4).min(1e-8).max(1e-2);
-    g.key("background_velocity", ValueType::Real, "superficial velocity through the distributor").units("m/s").default_value(0.0).min(0.0).max(100.0);
-    g.key("wall", ValueType::String, "gas side walls").default_value(std::string("no_slip")).choices({"no_slip", "free_slip"});
-    g.key("continuity_ddt", ValueType::Boolean, "keep the porosity time derivative in continuity").default_value(true);
-    g.key("convection", ValueType::Boolean, "gas convection (first-order upwind)").default_value(true);
-    g.key("pressure_tolerance", ValueType::Real, "relative residual of the pressure solve").default_value(1e-10).min(1e-15).max(1e-2);
-
-    TableSpec& j = t.table_list("jets", "jets in the distributor: centre, width (x), depth (y), superficial velocity, start, duration");
-    j.key("x", ValueType::Real, "jet centre along x").units("m").required();
-    j.key("y", ValueType::Real, "jet centre along y (negative: the middle of the depth)").units("m").default_value(-1.0);
-    j.key("width", ValueType::Real, "jet width along x").units("m").required().min(0.0, false);
-    j.key("depth", ValueType::Real, "jet extent along y (0: the whole depth)").units("m").default_value(0.0).min(0.0);
-    j.key("velocity", ValueType::Real, "superficial jet velocity").units("m/s").required().min(0.0).max(200.0);
-    j.key("start", ValueType::Real, "start time").units("s").default_value(0.0).min(0.0);
-    j.key("duration", ValueType::Real, "duration (default: to the end)").units("s").default_value(1e30).min(0.0, false);
-
-    TableSpec& r = t.table("ramp", "stepwise background velocity for a packed-bed sweep (sweep.csv)");
-    r.key("velocities", ValueType::RealList, "background velocity of each step (empty: no ramp)").units("m/s")
-        .default_value(std::vector<double>{}).check(ramp_check);
-    r.key("start", ValueType::Real, "time of the first step").units("s").default_value(0.0).min(0.0);
-    r.key("hold", ValueType::Real, "duration of each step").units("s").default_value(0.1).min(0.0, false);
-    r.key("average", ValueType::Real, "averaging window at the end of each step").units("s").default_value(0.05).min(0.0, false);
-
-    TableSpec& o = t.table("output", "what to record");
-    o.key("interval", ValueType::Real, "time between series samples (series.csv, bubbles.csv)").units("s").default_value(0.005).min(0.0, false);
-    o.key("snapshot_interval", ValueType::Real, "time between particle and gas snapshots (0: none)").units("s").default_value(0.0).min(0.0);
-    o.key("average_start", ValueType::Real, "start of the time averages").units("s").default_value(0.0).min(0.0);
-    o.key("average_interval", ValueType::Real, "time between samples of the averages").units("s").default_value(1e-3).min(0.0, false);
-    o.key("checkpoint_interval", ValueType::Real, "time between checkpoints (0: none)").units("s").default_value(0.05).min(0.0);
-    o.key("bubble_threshold", ValueType::Real, "porosity above which a cell is bubble").default_value(0.8).min(0.3).max(0.999);
-}
-
 namespace {
-grid::BoundaryKind wall_kind(const std::string& s) {
-    return s == "free_slip" ? grid::BoundaryKind::FreeSlipWall : grid::BoundaryKind::NoSlipWall;
+// The [dpm] table: every key bound to the DpmScene member it fills (core/case_binding.hpp).
+const TableBinding<DpmScene>& dpm_binding() {
+    static const TableBinding<DpmScene> binding = [] {
+        TableBinding<DpmScene> t("dpm", "CFD-DEM (soft spheres + volume-averaged gas): a bed scene");
+        t.key("box", &DpmScene::box, "box width, depth, height (x, y, z)").units("m")
+            .check([](const CaseValue& v) { return positive_list_check(v, 3); });
+        t.key("cells", &DpmScene::cells, "gas cells along x, y, z (ny = 1: pseudo-2D, one cell through the depth)")
+            .check([](const CaseValue& v) { return positive_list_check(v, 3); });
+        t.key("packing", &DpmScene::packing, "solids fraction that turns a species' bed_height into a count").min(0.05).max(0.64);
+        t.key("fill_spacing", &DpmScene::fill_spacing, "initial lattice pitch / largest diameter").min(1.01).max(3.0);
+        t.key("seed", &DpmScene::seed, "random seed of the initial placement").min(0);
+        t.key("initial_state", &DpmScene::initial_state,
+              "particles.h5 of an earlier run: start from its last snapshot instead of the lattice (species counts must match)");
+        t.key("drag", &DpmScene::drag, "drag law: a closures name (mlf drag list) or fitted:PATH");
+        t.key("porosity_floor", [](DpmScene& s) -> double& { return s.coupling.porosity_floor; },
+              "lowest porosity the coupling passes to the gas (hits are counted)")
+            .min(0.01).max(0.5);
+        // One thread by default: below ~10⁴ particles the fork/join of every DEM sub-step costs more
+        // than it saves (a 600-particle bed ran 14x slower on 2 threads of a loaded 2-core machine).
+        t.key("threads", &DpmScene::threads, "DEM threads (0: OpenMP default); resume needs the same count").min(0).max(256);
+        t.key("end_time", &DpmScene::end_time, "simulated time").units("s").min(0.0, false).max(1e3);
+
+        auto& sp = t.table_list("species", &DpmScene::species, "particle species (each one lattice-filled from the bottom, mixed)");
+        sp.key("name", &DpmSpecies::name, "species name");
+        sp.key("diameter", &DpmSpecies::diameter, "particle diameter").units("m").min(1e-6).max(0.1);
+        sp.key("density", &DpmSpecies::density, "particle density").units("kg/m^3").min(1.0).max(3e4);
+        sp.key("count", &DpmSpecies::count, "number of particles (0: from bed_height)").min(0).max(5000000);
+        sp.key("bed_height", &DpmSpecies::bed_height, "settled bed height of this species at `packing` (if count = 0)")
+            .units("m").min(0.0);
+        sp.renamed("d", "diameter").renamed("rho", "density");
+
+        auto& c = t.table("contact", "soft-sphere contacts: the model composed from families (dpm/contact/) and its coefficients");
+        c.key("k_n", &DpmScene::k_n, "normal spring stiffness").units("N/m").min(1e-3).max(1e9);
+        c.key("e_n", &DpmScene::e_n, "particle-particle normal restitution").min(0.21).max(1.0);
+        c.key("friction", &DpmScene::friction, "particle-particle Coulomb friction").min(0.0).max(2.0);
+        c.key("e_w", &DpmScene::e_w, "particle-wall normal restitution").min(0.21).max(1.0);
+        c.key("friction_w", &DpmScene::friction_w, "particle-wall Coulomb friction").min(0.0).max(2.0);
+        c.key("k_t_ratio", &DpmScene::k_t_ratio, "k_t / k_n").min(0.0).max(1.0);
+        c.key("eta_t_ratio", &DpmScene::eta_t_ratio, "eta_t / eta_n").min(0.0).max(1.0);
+        c.key("dt_fraction", &DpmScene::dt_fraction, "DEM step / collision time (at most 0.1)").min(0.0, false).max(0.1);
+        c.choice("contact_end", &DpmScene::contact_end, contact_end_names(), "contact end definition");
+        c.key("max_overlap", &DpmScene::max_overlap, "overlap / diameter that stops the run").min(0.0, false).max(0.5);
+        c.key("skin", &DpmScene::skin_fraction, "Verlet skin / largest diameter").min(0.01).max(2.0);
+        bind_contact_family_keys(c, &DpmScene::contact_model);
+
+        auto& g = t.table("gas", "volume-averaged gas phase");
+        auto& gs = g.within(&DpmScene::gas);
+        gs.key("gas_density", &GasSettings::density, "gas density").units("kg/m^3").min(0.0, false).max(1e4);
+        gs.key("gas_viscosity", &GasSettings::viscosity, "gas viscosity").units("Pa s").min(0.0, false).max(1.0);
+        gs.key("dt", &GasSettings::dt, "gas time step (the DEM sub-steps divide it)").units("s").min(1e-8).max(1e-2);
+        g.key("background_velocity", &DpmScene::background_velocity, "superficial velocity through the distributor")
+            .units("m/s").min(0.0).max(100.0);
+        g.choice("gas_wall", &DpmScene::gas_wall, grid::wall_kind_names(), "gas side walls");
+        g.renamed("rho", "gas_density").renamed("mu", "gas_viscosity").renamed("wall", "gas_wall");
+        gs.key("continuity_ddt", &GasSettings::continuity_ddt, "keep the porosity time derivative in continuity");
+        gs.key("convection", &GasSettings::convection, "gas convection (first-order upwind)");
+        gs.key("pressure_tolerance", [](GasSettings& s) -> double& { return s.solver.tolerance; },
+               "relative residual of the pressure solve")
+            .min(1e-15).max(1e-2);
+
+        auto& j = t.table_list("jets", &DpmScene::jets,
+                               "jets in the distributor: centre, width (x), depth (y), superficial velocity, start, duration");
+        j.key("x", &grid::Jet::centre_a, "jet centre along x").units("m").required();
+        j.key("y", &grid::Jet::centre_b, "jet centre along y (negative: the middle of the depth)").units("m").default_value(-1.0);
+        j.key("width", &grid::Jet::width, "jet width along x").units("m").required().min(0.0, false);
+        j.key("depth", &grid::Jet::depth, "jet extent along y (0: the whole depth)").units("m").min(0.0);
+        j.key("velocity", &grid::Jet::velocity, "superficial jet velocity").units("m/s").required().min(0.0).max(200.0);
+        j.key("start", &grid::Jet::start, "start time").units("s").min(0.0);
+        j.key("duration", &grid::Jet::duration, "duration (default: to the end)").units("s").default_value(1e30).min(0.0, false);
+
+        auto& r = t.table("ramp", "stepwise background velocity for a packed-bed sweep (sweep.csv)");
+        r.key("velocities", &DpmScene::ramp_velocities, "background velocity of each step (empty: no ramp)").units("m/s")
+            .check(ramp_check);
+        r.key("start", &DpmScene::ramp_start, "time of the first step").units("s").min(0.0);
+        r.key("hold", &DpmScene::ramp_hold, "duration of each step").units("s").min(0.0, false);
+        r.key("average", &DpmScene::ramp_average, "averaging window at the end of each step").units("s").min(0.0, false);
+
+        auto& o = t.table("output", "what to record");
+        o.key("output_interval", &DpmScene::output_interval, "time between series samples (series.csv, bubbles.csv)").units("s").min(0.0, false);
+        o.key("snapshot_interval", &DpmScene::snapshot_interval, "time between particle and gas snapshots (0: none)").units("s").min(0.0);
+        o.key("average_start", &DpmScene::average_start, "start of the time averages").units("s").min(0.0);
+        o.key("average_interval", &DpmScene::average_interval, "time between samples of the averages").units("s").min(0.0, false);
+        o.key("checkpoint_interval", &DpmScene::checkpoint_interval, "time between checkpoints (0: none)").units("s").min(0.0);
+        o.key("bubble_threshold", &DpmScene::bubble_threshold, "porosity above which a cell is bubble").min(0.3).max(0.999);
+        o.renamed("interval", "output_interval");
+        return t;
+    }();
+    return binding;
 }
 }  // namespace
 
+void add_dpm_schema(CaseSchema& schema) { schema.add(dpm_binding().spec()); }
+
 DpmScene dpm_scene_from_case(const CaseTable& t) {
-    DpmScene s;
-    const auto box = t.reals("box");
-    const auto cells = t.integers("cells");
-    for (int a = 0; a < 3; ++a) s.box[a] = box[a], s.cells[a] = static_cast<int>(cells[a]);
-    s.packing = t.real("packing");
-    s.fill_spacing = t.real("fill_spacing");
-    s.seed = static_cast<std::uint64_t>(t.integer("seed"));
-    s.initial_state = t.string("initial_state");
+    DpmScene s = dpm_binding().read(t);
     if (!s.initial_state.empty() && !std::filesystem::exists(s.initial_state))
         throw InputError(fmt::format("[{}] initial_state: file '{}' does not exist", t.path(), s.initial_state));
-    s.drag = t.string("drag");
-    s.coupling.porosity_floor = t.real("porosity_floor");
-    s.threads = static_cast<int>(t.integer("threads"));
-    s.end_time = t.real("end_time");
-
-    if (t.table_list("species").empty())
-        throw InputError(fmt::format("[{}] needs at least one [[{}.species]] table (d, rho, count or bed_height)",
+    if (s.species.empty())
+        throw InputError(fmt::format("[{}] needs at least one [[{}.species]] table (diameter, density, count or bed_height)",
                                      t.path(), t.path()));
-    for (const CaseTable& e : t.table_list("species")) {
-        DpmSpecies sp{e.string("name"), e.real("d"), e.real("rho"), static_cast<long>(e.integer("count")),
-                      e.real("bed_height")};
+    for (std::size_t k = 0; k < s.species.size(); ++k) {
+        DpmSpecies& sp = s.species[k];
         if (sp.count == 0) {
             if (!(sp.bed_height > 0.0))
-                throw InputError(fmt::format("[{}] species '{}': give count or bed_height", e.path(), sp.name));
+                throw InputError(fmt::format("[{}.species[{}]] species '{}': give count or bed_height", t.path(), k, sp.name));
             const double vp = kPi * sp.diameter * sp.diameter * sp.diameter / 6.0;
             sp.count = std::lround(s.packing * s.box[0] * s.box[1] * sp.bed_height / vp);
         }
-        s.species.push_back(sp);
     }
-
-    const CaseTable& c = t.table("contact");
-    s.k_n = c.real("k_n"), s.e_n = c.real("e_n"), s.friction = c.real("friction");
-    s.e_w = c.real("e_w"), s.friction_w = c.real("friction_w");
-    s.k_t_ratio = c.real("k_t_ratio"), s.eta_t_ratio = c.real("eta_t_ratio");
-    s.dt_fraction = c.real("dt_fraction"), s.max_overlap = c.real("max_overlap"), s.skin_fraction = c.real("skin");
-    s.contact_end = contact_end_from_string(c.string("contact_end"));
-    s.contact_model = contact_model_names(c);
-    s.rolling_friction = c.real("rolling_friction"), s.youngs_modulus = c.real("youngs_modulus");
-    s.poisson_ratio = c.real("poisson_ratio"), s.impact_speed = c.real("impact_speed");
-
-    const CaseTable& g = t.table("gas");
-    s.gas.density = g.real("rho");
-    s.gas.viscosity = g.real("mu");
-    s.gas.dt = g.real("dt");
-    s.gas.continuity_ddt = g.boolean("continuity_ddt");
-    s.gas.convection = g.boolean("convection");
-    s.gas.solver.tolerance = g.real("pressure_tolerance");
-    s.background_velocity = g.real("background_velocity");
-    s.gas_wall = wall_kind(g.string("wall"));
-
-    for (const CaseTable& e : t.table_list("jets")) {
-        grid::Jet jet;
-        jet.centre_a = e.real("x");
-        jet.centre_b = e.real("y") < 0.0 ? 0.5 * s.box[1] : e.real("y");
-        jet.width = e.real("width");
-        jet.depth = e.real("depth");
-        jet.velocity = e.real("velocity");
-        jet.start = e.real("start");
-        jet.duration = e.real("duration");
-        s.jets.push_back(jet);
-    }
-
-    const CaseTable& r = t.table("ramp");
-    s.ramp_velocities = r.reals("velocities");
-    s.ramp_start = r.real("start"), s.ramp_hold = r.real("hold"), s.ramp_average = r.real("average");
+    for (grid::Jet& jet : s.jets)
+        if (jet.centre_b < 0.0) jet.centre_b = 0.5 * s.box[1];
     if (!s.ramp_velocities.empty()) {
         if (s.ramp_average > s.ramp_hold)
             throw InputError(fmt::format("[{}.ramp] average = {} s exceeds hold = {} s", t.path(), s.ramp_average, s.ramp_hold));
@@ -210,14 +169,6 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
             throw InputError(fmt::format("[{}] end_time = {} s ends before the ramp's last step (start + {} x hold = {} s)",
                                          t.path(), s.end_time, s.ramp_velocities.size(), needed));
     }
-
-    const CaseTable& o = t.table("output");
-    s.output_interval = o.real("interval");
-    s.snapshot_interval = o.real("snapshot_interval");
-    s.average_start = o.real("average_start");
-    s.average_interval = o.real("average_interval");
-    s.checkpoint_interval = o.real("checkpoint_interval");
-    s.bubble_threshold = o.real("bubble_threshold");
     if (s.average_start >= s.end_time)
         throw InputError(fmt::format("[{}.output] average_start = {} s is not before end_time = {} s", t.path(),
                                      s.average_start, s.end_time));

@@ -32,7 +32,7 @@
 namespace mlf::dpm {
 
 struct DpmSpecies {
-    std::string name;
+    std::string name = "glass";
     double diameter = 2.5e-3;  // m
     double density = 2526.0;   // kg/m³
     long count = 0;            // particles; 0: from bed_height

@@ -7,7 +7,7 @@
 
 #include "closures/ktgf/dissipation_lun.hpp"
 #include "closures/ktgf/g0_carnahan_starling.hpp"
-#include "core/case_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/manifest.hpp"
@@ -25,82 +25,62 @@ std::string fractions_check(const CaseValue& v) {
 }
 }  // namespace
 
-void add_ktgf_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("ktgf", "granular DEM scenes (homogeneous cooling, Lees-Edwards shear) and the KTGF "
-                                        "closure fit written for the TFM");
-    t.key("diameter", ValueType::Real, "particle diameter").units("m").default_value(1e-3).min(0.0, false);
-    t.key("density", ValueType::Real, "particle density").units("kg/m^3").default_value(2500.0).min(0.0, false);
-    t.key("k_n", ValueType::Real, "normal spring stiffness").units("N/m").default_value(1000.0).min(0.0, false);
-    t.key("e_n", ValueType::Real, "input normal restitution of the spring-dashpot").default_value(0.9).min(0.21).max(1.0, false);
-    t.key("contact_end", ValueType::String, "contact end definition").default_value(std::string("overlap")).choices({"overlap", "force"});
-    t.key("dt_fraction", ValueType::Real, "time step / collision time").default_value(0.04).min(0.0, false).max(0.1);
-    t.key("friction", ValueType::Real, "Coulomb friction between the grains (0: smooth)").default_value(0.0).min(0.0).max(2.0);
-    t.key("k_t_ratio", ValueType::Real, "k_t / k_n (normal = \"linear\")").default_value(2.0 / 7.0).min(0.0).max(1.0);
-    t.key("eta_t_ratio", ValueType::Real, "eta_t / eta_n").default_value(0.5).min(0.0).max(1.0);
-    add_contact_family_keys(t);
-    t.key("particles", ValueType::Integer, "particles per scene").default_value(std::int64_t{1000}).min(64).max(200000);
-    t.key("seed", ValueType::Integer, "random seed of positions and velocities").default_value(std::int64_t{1}).min(0);
-    t.key("cooling_fractions", ValueType::RealList, "solid fractions of the homogeneous cooling scenes")
-        .default_value(std::vector<double>{0.05, 0.1})
-        .check(fractions_check);
-    t.key("cooling_theta0", ValueType::Real, "granular temperature at the start of cooling").units("m^2/s^2").default_value(0.01).min(0.0, false);
-    t.key("cooling_duration", ValueType::Real, "cooling time in Haff times of the input e").default_value(1.0).min(0.0, false).max(20.0);
-    t.key("cooling_samples", ValueType::Integer, "samples of each cooling curve").default_value(std::int64_t{40}).min(4).max(10000);
-    t.key("shear_fractions", ValueType::RealList, "solid fractions of the simple shear scenes")
-        .default_value(std::vector<double>{0.1, 0.2, 0.3, 0.4})
-        .check(fractions_check);
-    t.key("shear_theta", ValueType::Real, "target granular temperature of the shear scenes (sets the shear rate)")
-        .units("m^2/s^2")
-        .default_value(0.01)
-        .min(0.0, false);
-    t.key("shear_warmup_collisions", ValueType::Real, "collisions per particle before averaging").default_value(40.0).min(0.0);
-    t.key("shear_average_collisions", ValueType::Real, "collisions per particle averaged").default_value(80.0).min(1.0);
-    t.key("blocks", ValueType::Integer, "blocks of the block averages").default_value(std::int64_t{10}).min(2).max(1000);
-    t.key("out", ValueType::String, "closure file, relative to the stage folder").default_value(std::string("closures.toml"));
-    TableSpec& d = t.table("shear_domain", "boundaries of the simple shear scenes (gradient z, flow x)");
-    d.key("x", ValueType::String, "flow direction").default_value(std::string("periodic")).choices({"periodic", "walls"});
-    d.key("y", ValueType::String, "vorticity direction (walls: shear between flat side walls)")
-        .default_value(std::string("periodic"))
-        .choices({"periodic", "walls"});
-    d.key("z", ValueType::String, "gradient direction").default_value(std::string("lees_edwards")).choices({"lees_edwards"});
+namespace {
+// The [ktgf] table: every key bound to the member it fills (core/case_binding.hpp).
+const TableBinding<GranularCampaignSettings>& ktgf_binding() {
+    using S = GranularCampaignSettings;
+    static const TableBinding<S> binding = [] {
+        TableBinding<S> t("ktgf", "granular DEM scenes (homogeneous cooling, Lees-Edwards shear) and the KTGF "
+                                  "closure fit written for the TFM");
+        auto& m = t.within(&S::material);
+        m.key("diameter", &GranularMaterial::diameter, "particle diameter").units("m").min(0.0, false);
+        m.key("density", &GranularMaterial::density, "particle density").units("kg/m^3").min(0.0, false);
+        m.key("k_n", &GranularMaterial::k_n, "normal spring stiffness").units("N/m").min(0.0, false);
+        m.key("e_n", &GranularMaterial::e_n, "input normal restitution of the spring-dashpot").min(0.21).max(1.0, false);
+        m.choice("contact_end", &GranularMaterial::contact_end, contact_end_names(), "contact end definition");
+        m.key("dt_fraction", &GranularMaterial::dt_fraction, "time step / collision time").min(0.0, false).max(0.1);
+        m.key("friction", &GranularMaterial::friction, "Coulomb friction between the grains (0: smooth)").min(0.0).max(2.0);
+        m.key("k_t_ratio", &GranularMaterial::k_t_ratio, "k_t / k_n (normal = \"linear\")").min(0.0).max(1.0);
+        m.key("eta_t_ratio", &GranularMaterial::eta_t_ratio, "eta_t / eta_n").min(0.0).max(1.0);
+        bind_contact_family_keys(m, &GranularMaterial::model);
+        t.key("particles", &S::particles, "particles per scene").min(64).max(200000);
+        t.key("seed", &S::seed, "random seed of positions and velocities").min(0);
+        t.key("cooling_fractions", &S::cooling_fractions, "solid fractions of the homogeneous cooling scenes").check(fractions_check);
+        t.key("cooling_theta0", &S::cooling_theta0, "granular temperature at the start of cooling").units("m^2/s^2").min(0.0, false);
+        t.key("cooling_duration", &S::cooling_duration, "cooling time in Haff times of the input e").min(0.0, false).max(20.0);
+        t.key("cooling_samples", &S::cooling_samples, "samples of each cooling curve").min(4).max(10000);
+        t.key("shear_fractions", &S::shear_fractions, "solid fractions of the simple shear scenes").check(fractions_check);
+        t.key("shear_theta", &S::shear_theta, "target granular temperature of the shear scenes (sets the shear rate)")
+            .units("m^2/s^2")
+            .min(0.0, false);
+        t.key("shear_warmup_collisions", &S::shear_warmup, "collisions per particle before averaging").min(0.0);
+        t.key("shear_average_collisions", &S::shear_average, "collisions per particle averaged").min(1.0);
+        t.key("blocks", &S::blocks, "blocks of the block averages").min(2).max(1000);
+        t.key("out", &S::out, "closure file, relative to the stage folder");
+        auto& d = t.table("shear_domain", "boundaries of the simple shear scenes (gradient z, flow x)");
+        const auto& names = boundary_names();
+        auto axis = [](int a) { return [a](S& s) -> Boundary& { return s.shear_boundary[a]; }; };
+        d.choice("x", axis(0), only(names, {Boundary::Periodic, Boundary::Walls}), "flow direction");
+        d.choice("y", axis(1), only(names, {Boundary::Periodic, Boundary::Walls}),
+                 "vorticity direction (walls: shear between flat side walls)");
+        d.choice("z", axis(2), only(names, {Boundary::LeesEdwards}), "gradient direction");
+        return t;
+    }();
+    return binding;
 }
+}  // namespace
+
+void add_ktgf_schema(CaseSchema& schema) { schema.add(ktgf_binding().spec()); }
 
 GranularCampaignSettings granular_campaign_settings(const CaseTable& c) {
-    GranularCampaignSettings s;
-    s.material.diameter = c.real("diameter");
-    s.material.density = c.real("density");
-    s.material.k_n = c.real("k_n");
-    s.material.e_n = c.real("e_n");
-    s.material.contact_end = contact_end_from_string(c.string("contact_end"));
-    s.material.dt_fraction = c.real("dt_fraction");
-    s.material.model = contact_model_names(c);
-    s.material.friction = c.real("friction");
-    s.material.k_t_ratio = c.real("k_t_ratio");
-    s.material.eta_t_ratio = c.real("eta_t_ratio");
-    s.material.rolling_friction = c.real("rolling_friction");
-    s.material.youngs_modulus = c.real("youngs_modulus");
-    s.material.poisson_ratio = c.real("poisson_ratio");
-    s.material.impact_speed = c.real("impact_speed");
+    GranularCampaignSettings s = ktgf_binding().read(c);
     const CaseTable& d = c.table("shear_domain");
-    for (int a = 0; a < 3; ++a) s.shear_boundary[a] = boundary_from_string(d.string(std::string(1, "xyz"[a])));
     if (s.shear_boundary[2] == Boundary::LeesEdwards && s.shear_boundary[0] == Boundary::Walls)
         throw InputError(fmt::format(
             "[{}] x = \"walls\"{} with z = \"lees_edwards\"{}: the Lees-Edwards images slide along x, which "
             "must be periodic; set x = \"periodic\" (walls are possible in y)",
             d.path(), d.line("x") > 0 ? fmt::format(" (line {})", d.line("x")) : std::string(),
             d.line("z") > 0 ? fmt::format(" (line {})", d.line("z")) : std::string()));
-    s.particles = static_cast<int>(c.integer("particles"));
-    s.seed = static_cast<std::uint64_t>(c.integer("seed"));
-    s.cooling_fractions = c.reals("cooling_fractions");
-    s.cooling_theta0 = c.real("cooling_theta0");
-    s.cooling_duration = c.real("cooling_duration");
-    s.cooling_samples = static_cast<int>(c.integer("cooling_samples"));
-    s.shear_fractions = c.reals("shear_fractions");
-    s.shear_theta = c.real("shear_theta");
-    s.shear_warmup = c.real("shear_warmup_collisions");
-    s.shear_average = c.real("shear_average_collisions");
-    s.blocks = static_cast<int>(c.integer("blocks"));
-    s.out = c.string("out");
     if (s.cooling_fractions.empty())
         throw InputError("[ktgf] cooling_fractions is empty: the restitution fit needs at least one cooling scene");
     if (s.shear_fractions.empty())

@@ -8,7 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/atomic_file.hpp"
-#include "core/case_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/strings.hpp"
@@ -16,55 +16,50 @@
 
 namespace mlf::fitting {
 
-void add_fit_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("fit", "Ceres fit of a drag law to a drag table (mlf fit drag)");
-    t.key("table", ValueType::String, "drag table to fit: CSV or HDF5 (phi, re, F_d or F_t, optional sigma)").required();
-    t.key("form", ValueType::String, "built-in form: koch_hill_like, bvk_like, tenneti_like")
-        .check([](const CaseValue& v) {
-            const auto& s = std::get<std::string>(v);
-            return drag::drag_form_by_name(s) ? std::string()
-                                              : fmt::format("unknown drag form '{}'{}", s,
-                                                            did_you_mean(s, drag::drag_form_names()));
-        });
-    t.key("expression", ValueType::String, "custom form: muparser expression in phi, re and the params");
-    t.key("convention", ValueType::String, "what the expression returns").default_value(std::string("F_d")).choices({"F_d", "F_t"});
-    t.key("params", ValueType::StringList, "parameters NAME=VALUE[:LOWER:UPPER]").default_value(std::vector<std::string>{});
-    t.key("free", ValueType::StringList, "the fitted parameters (default: the form's default set)")
-        .default_value(std::vector<std::string>{});
-    t.key("target", ValueType::String, "fitted column").default_value(std::string("F_d")).choices({"F_d", "F_t"});
-    t.key("loss", ValueType::String, "robust loss").default_value(std::string("none")).choices({"none", "huber", "cauchy"});
-    t.key("loss_scale", ValueType::Real, "scale of the robust loss on the residual (0: 1 with sigma, 0.05 without)")
-        .default_value(0.0)
-        .min(0.0);
-    t.key("folds", ValueType::Integer, "k of the k-fold cross-validation (0: off)").default_value(std::int64_t{5}).min(0).max(1000);
-    t.key("outside", ValueType::String,
-          "named law (mlf drag list) the fitted law joins outside the table's hull (closures/drag/fitted_drag.hpp)")
-        .default_value(std::string("bvk"))
-        .check([](const CaseValue& v) {
-            const auto& s = std::get<std::string>(v);
-            return drag_registry().contains(s) ? std::string()
-                                               : fmt::format("unknown drag law '{}'{}", s,
-                                                             did_you_mean(s, drag_registry().names()));
-        });
-    t.key("out", ValueType::String, "law file, relative to the run folder").default_value(std::string("drag_law.toml"));
+namespace {
+// The [fit] table: every key bound to the member it fills (core/case_binding.hpp).
+const TableBinding<FitSettings>& fit_binding() {
+    using S = FitSettings;
+    static const TableBinding<S> binding = [] {
+        TableBinding<S> t("fit", "Ceres fit of a drag law to a drag table (mlf fit drag)");
+        t.key("table", &S::table, "drag table to fit: CSV or HDF5 (phi, re, F_d or F_t, optional sigma)").required();
+        t.key("form", &S::form, "built-in form: koch_hill_like, bvk_like, tenneti_like")
+            .optional()
+            .check([](const CaseValue& v) {
+                const auto& s = std::get<std::string>(v);
+                return drag::drag_form_by_name(s) ? std::string()
+                                                  : fmt::format("unknown drag form '{}'{}", s,
+                                                                did_you_mean(s, drag::drag_form_names()));
+            });
+        t.key("expression", &S::expression, "custom form: muparser expression in phi, re and the params").optional();
+        t.key("convention", &S::convention, "what the expression returns").choices({"F_d", "F_t"});
+        t.key("params", &S::params, "parameters NAME=VALUE[:LOWER:UPPER]");
+        t.key("free", &S::free, "the fitted parameters (default: the form's default set)");
+        t.key("target", &S::target, "fitted column").choices({"F_d", "F_t"});
+        t.key("loss", &S::loss, "robust loss").choices({"none", "huber", "cauchy"});
+        t.key("loss_scale", &S::loss_scale, "scale of the robust loss on the residual (0: 1 with sigma, 0.05 without)").min(0.0);
+        t.key("folds", &S::folds, "k of the k-fold cross-validation (0: off)").min(0).max(1000);
+        t.key("outside", &S::outside,
+              "named law (mlf drag list) the fitted law joins outside the table's hull (closures/drag/fitted_drag.hpp)")
+            .check([](const CaseValue& v) {
+                const auto& s = std::get<std::string>(v);
+                return drag_registry().contains(s) ? std::string()
+                                                   : fmt::format("unknown drag law '{}'{}", s,
+                                                                 did_you_mean(s, drag_registry().names()));
+            });
+        t.key("out", &S::out, "law file, relative to the run folder");
+        return t;
+    }();
+    return binding;
 }
+}  // namespace
+
+void add_fit_schema(CaseSchema& schema) { schema.add(fit_binding().spec()); }
 
 FitSettings fit_settings_from_case(const CaseTable& c) {
-    FitSettings s;
-    s.table = c.string("table");
-    if (c.has("form")) s.form = c.string("form");
-    if (c.has("expression")) s.expression = c.string("expression");
+    FitSettings s = fit_binding().read(c);
     if (s.form.empty() == s.expression.empty())
         throw InputError(fmt::format("{}: give exactly one of fit.form and fit.expression", c.path().empty() ? "[fit]" : c.path()));
-    s.convention = c.string("convention");
-    s.params = c.strings("params");
-    s.free = c.strings("free");
-    s.target = c.string("target");
-    s.loss = c.string("loss");
-    s.loss_scale = c.real("loss_scale");
-    s.folds = static_cast<int>(c.integer("folds"));
-    s.out = c.string("out");
-    s.outside = c.string("outside");
     return s;
 }
 

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/atomic_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
@@ -37,124 +38,94 @@ std::string check_arrays(const CaseValue& v) {
     return {};
 }
 
-std::string check_registry_name(const CaseValue& v, bool collision) {
-    const auto& name = std::get<std::string>(v);
-    const auto names = collision ? collision_registry().names() : boundary_registry().names();
-    for (const auto& n : names)
-        if (n == name) return {};
-    return fmt::format("unknown {} '{}'{}", collision ? "collision operator" : "boundary scheme", name,
-                       did_you_mean(name, names));
+}  // namespace
+
+namespace {
+// The [lbm] table: every key bound to the member it fills (core/case_binding.hpp).
+const TableBinding<CampaignSettings>& lbm_binding() {
+    using S = CampaignSettings;
+    static const TableBinding<S> binding = [] {
+        TableBinding<S> t("lbm", "LBM drag campaign on fixed sphere arrays -> drag table");
+        t.key("arrays", &S::arrays, "array kinds: random (the microstructure of a bed), sc, bcc, fcc (validation)")
+            .check(check_arrays);
+        // Not required: in a [workflow] case with a [dpm] table the pipeline derives it from the DPM
+        // scene (workflows/scene_sizing.hpp); campaign_settings_from_case insists on it otherwise.
+        t.key("phi", &S::phi, "solid fractions (in a pipeline with [dpm]: derived from its scene if not given)")
+            .optional()
+            .min(0.0, false)
+            .max(0.62);
+        t.key("re", &S::re, "Reynolds numbers rho d U_s/mu (0: Stokes flow)").min(0.0).max(2000.0);
+        t.key("cells_per_diameter", &S::d, "resolutions: lattice cells per sphere diameter").min(4.0).max(512.0);
+        t.key("re_limit", &S::re_limit,
+              "per phi (one value each): only Re up to this runs at that phi, and this Re itself (a table shaped "
+              "like the drag it serves; the pipeline sizes it from the DPM scene)")
+            .optional()
+            .min(0.0)
+            .max(2000.0);
+        auto& b = t.within(&S::base);
+        b.key("realisations", &DragPointSpec::realisations, "random configurations per point (at least)").min(1).max(1000);
+        t.key("max_realisations", &S::max_realisations,
+              "random arrays: more configurations, up to this, until the standard error reaches stderr_goal")
+            .min(1)
+            .max(1000);
+        t.key("stderr_goal", &S::stderr_goal, "relative standard error of F_d at which a point stops adding configurations")
+            .default_value(0.02)
+            .min(0.0)
+            .max(1.0);
+        t.key("resolution_ratio", &S::resolution_ratio,
+              "fine/coarse cells per diameter of a resolution pair per phi (Richardson-extrapolated F_d and its "
+              "discretisation error F_d_disc); 0: one resolution")
+            .min(0.0)
+            .max(3.0);
+        t.key("pair_realisations", &S::pair_realisations, "configurations of a point also run at the fine resolution")
+            .min(1)
+            .max(100);
+        t.key("budget_s", &S::budget_s,
+              "wall-time budget of the campaign: configurations beyond `realisations` stop when a point's share is "
+              "spent (0: none)")
+            .units("s")
+            .min(0.0);
+        b.key("spheres", &DragPointSpec::spheres, "spheres in a random array").min(1).max(4096);
+        b.key("unit_cells", &DragPointSpec::unit_cells, "unit cells per side of an ordered array").min(1).max(16);
+        b.key("seed", &DragPointSpec::seed, "random seed (realisation k uses seed + k)").min(0);
+        b.key("collision", &DragPointSpec::collision, "collision operator (mlf lbm list)").choices(collision_registry().names());
+        b.key("lambda", &DragPointSpec::lambda, "TRT magic parameter").min(0.0, false).max(10.0);
+        b.key("boundary", &DragPointSpec::boundary, "sphere boundary scheme (mlf lbm list)").choices(boundary_registry().names());
+        t.key("auto_cells_per_diameter", &S::auto_d,
+              "at finite Re raise cells_per_diameter where the sizing's tau - 1/2 would fall below the measured stable margin (0.012)");
+        b.key("tau", &DragPointSpec::tau, "relaxation time; 0 lets the sizing choose").min(0.0);
+        b.key("mach_max", &DragPointSpec::mach_max, "design limit on the estimated peak Mach number").min(0.0, false).max(0.5);
+        b.key("tolerance", &DragPointSpec::tolerance, "steady state: relative change of F_d per check").min(0.0, false).max(0.1);
+        b.key("check_interval", &DragPointSpec::check_interval, "steps between steady-state checks").min(4).max(100000);
+        b.key("max_steps", &DragPointSpec::max_steps, "step limit per realisation").min(100);
+        b.key("allow_unconverged", &DragPointSpec::allow_unconverged,
+              "keep points that miss steady state (flagged) instead of failing");
+        b.key("gas_density", &DragPointSpec::rho_gas, "gas density, to state the run in SI").units("kg/m^3").min(0.0, false);
+        b.key("gas_viscosity", &DragPointSpec::mu_gas, "gas viscosity, to state the run in SI").units("Pa s").min(0.0, false);
+        b.key("diameter", &DragPointSpec::particle_diameter, "sphere diameter, to state the run in SI")
+            .units("m")
+            .min(0.0, false);
+        t.key("table", &S::table, "base name of the drag table files");
+        t.renamed("d", "cells_per_diameter").renamed("auto_d", "auto_cells_per_diameter");
+        t.renamed("rho_gas", "gas_density").renamed("mu_gas", "gas_viscosity").renamed("particle_diameter", "diameter");
+        return t;
+    }();
+    return binding;
 }
 }  // namespace
 
-void add_lbm_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("lbm", "LBM drag campaign on fixed sphere arrays -> drag table");
-    t.key("arrays", ValueType::StringList, "array kinds: random (the microstructure of a bed), sc, bcc, fcc (validation)")
-        .default_value(std::vector<std::string>{"random"})
-        .check(check_arrays);
-    // Not required: in a [workflow] case with a [dpm] table the pipeline derives it from the DPM
-    // scene (workflows/scene_sizing.hpp); campaign_settings_from_case insists on it otherwise.
-    t.key("phi", ValueType::RealList, "solid fractions (in a pipeline with [dpm]: derived from its scene if not given)")
-        .min(0.0, false)
-        .max(0.62);
-    t.key("re", ValueType::RealList, "Reynolds numbers rho d U_s/mu (0: Stokes flow)")
-        .default_value(std::vector<double>{0.0})
-        .min(0.0)
-        .max(2000.0);
-    t.key("d", ValueType::RealList, "resolutions: cells per sphere diameter").default_value(std::vector<double>{16.0}).min(4.0).max(512.0);
-    t.key("re_limit", ValueType::RealList,
-          "per phi (one value each): only Re up to this runs at that phi, and this Re itself (a table shaped "
-          "like the drag it serves; the pipeline sizes it from the DPM scene)")
-        .min(0.0)
-        .max(2000.0);
-    t.key("realisations", ValueType::Integer, "random configurations per point (at least)").default_value(std::int64_t{1}).min(1).max(1000);
-    t.key("max_realisations", ValueType::Integer,
-          "random arrays: more configurations, up to this, until the standard error reaches stderr_goal")
-        .default_value(std::int64_t{1})
-        .min(1)
-        .max(1000);
-    t.key("stderr_goal", ValueType::Real, "relative standard error of F_d at which a point stops adding configurations")
-        .default_value(0.02)
-        .min(0.0)
-        .max(1.0);
-    t.key("resolution_ratio", ValueType::Real,
-          "fine/coarse cells per diameter of a resolution pair per phi (Richardson-extrapolated F_d and its "
-          "discretisation error F_d_disc); 0: one resolution")
-        .default_value(0.0)
-        .min(0.0)
-        .max(3.0);
-    t.key("pair_realisations", ValueType::Integer, "configurations of a point also run at the fine resolution")
-        .default_value(std::int64_t{2})
-        .min(1)
-        .max(100);
-    t.key("budget_s", ValueType::Real,
-          "wall-time budget of the campaign: configurations beyond `realisations` stop when a point's share is "
-          "spent (0: none)")
-        .units("s")
-        .default_value(0.0)
-        .min(0.0);
-    t.key("spheres", ValueType::Integer, "spheres in a random array").default_value(std::int64_t{32}).min(1).max(4096);
-    t.key("unit_cells", ValueType::Integer, "unit cells per side of an ordered array").default_value(std::int64_t{1}).min(1).max(16);
-    t.key("seed", ValueType::Integer, "random seed (realisation k uses seed + k)").default_value(std::int64_t{1}).min(0);
-    t.key("collision", ValueType::String, "collision operator (mlf lbm list)")
-        .default_value(std::string("trt"))
-        .check([](const CaseValue& v) { return check_registry_name(v, true); });
-    t.key("lambda", ValueType::Real, "TRT magic parameter").default_value(3.0 / 16.0).min(0.0, false).max(10.0);
-    t.key("boundary", ValueType::String, "sphere boundary scheme (mlf lbm list)")
-        .default_value(std::string("cli"))
-        .check([](const CaseValue& v) { return check_registry_name(v, false); });
-    t.key("auto_d", ValueType::Boolean,
-          "at finite Re raise d where the sizing's tau - 1/2 would fall below the measured stable margin (0.012)")
-        .default_value(true);
-    t.key("tau", ValueType::Real, "relaxation time; 0 lets the sizing choose").default_value(0.0).min(0.0);
-    t.key("mach_max", ValueType::Real, "design limit on the estimated peak Mach number").default_value(0.17).min(0.0, false).max(0.5);
-    t.key("tolerance", ValueType::Real, "steady state: relative change of F_d per check").default_value(1e-5).min(0.0, false).max(0.1);
-    t.key("check_interval", ValueType::Integer, "steps between steady-state checks").default_value(std::int64_t{100}).min(4).max(100000);
-    t.key("max_steps", ValueType::Integer, "step limit per realisation").default_value(std::int64_t{200000}).min(100);
-    t.key("allow_unconverged", ValueType::Boolean, "keep points that miss steady state (flagged) instead of failing").default_value(false);
-    t.key("rho_gas", ValueType::Real, "gas density, to state the run in SI").units("kg/m^3").default_value(1.2).min(0.0, false);
-    t.key("mu_gas", ValueType::Real, "gas viscosity, to state the run in SI").units("Pa s").default_value(1.8e-5).min(0.0, false);
-    t.key("particle_diameter", ValueType::Real, "sphere diameter, to state the run in SI").units("m").default_value(1e-3).min(0.0, false);
-    t.key("table", ValueType::String, "base name of the drag table files").default_value(std::string("drag_table"));
-}
+void add_lbm_schema(CaseSchema& schema) { schema.add(lbm_binding().spec()); }
 
 CampaignSettings campaign_settings_from_case(const CaseTable& c) {
-    CampaignSettings s;
-    s.arrays = c.strings("arrays");
     if (!c.has("phi"))
         throw InputError(fmt::format("[{}] phi: missing; give the solid fractions of the campaign (a [workflow] case "
                                      "with a [dpm] table derives them from its scene)",
                                      c.path().empty() ? "lbm" : c.path()));
-    s.phi = c.reals("phi");
-    s.re = c.reals("re");
-    s.d = c.reals("d");
+    CampaignSettings s = lbm_binding().read(c);
     DragPointSpec& b = s.base;
-    b.realisations = int(c.integer("realisations"));
-    b.spheres = int(c.integer("spheres"));
-    b.unit_cells = int(c.integer("unit_cells"));
-    b.seed = std::uint64_t(c.integer("seed"));
-    b.collision = c.string("collision");
-    b.lambda = c.real("lambda");
-    b.boundary = c.string("boundary");
-    b.tau = c.real("tau");
     if (b.tau != 0 && b.tau <= 0.5)
         throw InputError(fmt::format("{}: lbm.tau = {} must exceed 1/2 (or be 0 for the sizing)", c.path(), b.tau));
-    b.mach_max = c.real("mach_max");
-    b.tolerance = c.real("tolerance");
-    b.check_interval = int(c.integer("check_interval"));
-    b.max_steps = c.integer("max_steps");
-    b.allow_unconverged = c.boolean("allow_unconverged");
-    b.rho_gas = c.real("rho_gas");
-    b.mu_gas = c.real("mu_gas");
-    b.particle_diameter = c.real("particle_diameter");
-    s.table = c.string("table");
-    s.auto_d = c.boolean("auto_d");
-    if (c.has("re_limit")) s.re_limit = c.reals("re_limit");
-    s.max_realisations = std::max(b.realisations, int(c.integer("max_realisations")));
-    s.stderr_goal = c.real("stderr_goal");
-    s.resolution_ratio = c.real("resolution_ratio");
-    s.pair_realisations = int(c.integer("pair_realisations"));
-    s.budget_s = c.real("budget_s");
+    s.max_realisations = std::max(b.realisations, s.max_realisations);
     const std::string where = c.path().empty() ? "lbm" : c.path();
     if (!s.re_limit.empty() && s.re_limit.size() != s.phi.size())
         throw InputError(fmt::format("{}: re_limit has {} values, phi {}; give one Re limit per phi", where,
@@ -164,7 +135,7 @@ CampaignSettings campaign_settings_from_case(const CaseTable& c) {
                                      "than that extrapolates noise)",
                                      where, s.resolution_ratio));
     if (s.resolution_ratio > 0 && s.d.size() != 1)
-        throw InputError(fmt::format("{}: with resolution_ratio, d takes one value (the smallest coarse resolution), "
+        throw InputError(fmt::format("{}: with resolution_ratio, cells_per_diameter takes one value (the smallest coarse resolution), "
                                      "not {}",
                                      where, s.d.size()));
     // Size every point now, so a bad combination fails before any work starts.
@@ -410,7 +381,7 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
         if (pt.d_fine == 0 && s.auto_d && stable_resolution(p) > pt.d) {
             const double d = std::ceil(stable_resolution(p));
             m.add_warning(fmt::format("lbm: point {}: d raised from {} to {} so that tau - 1/2 >= {} "
-                                      "(stability at Re = {}; [lbm] auto_d = false keeps d)",
+                                      "(stability at Re = {}; [lbm] auto_cells_per_diameter = false keeps d)",
                                       key, pt.d, d, kStableTauMargin, pt.re));
             pt.d = d;
         }
@@ -434,7 +405,7 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
             CampaignPoint retry = pt;
             retry.d = std::max(std::ceil(1.5 * pt.d), std::ceil(stable_resolution(q)));
             if (retry.d_fine > 0) retry.d_fine = std::round(s.resolution_ratio * retry.d);
-            m.add_warning(fmt::format("lbm: point {}: {}; rerun at the Mach limit {} and d = {} ([lbm] auto_d = false "
+            m.add_warning(fmt::format("lbm: point {}: {}; rerun at the Mach limit {} and d = {} ([lbm] auto_cells_per_diameter = false "
                                       "stops instead)",
                                       key, e.what(), half.base.mach_max, retry.d));
             pt = retry;

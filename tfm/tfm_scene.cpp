@@ -7,103 +7,105 @@
 
 #include "closures/ktgf/closure_file.hpp"
 #include "core/atomic_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/errors.hpp"
 #include "core/xdmf.hpp"
 #include "tfm/bubble.hpp"
 
 namespace mlf::tfm {
 
-void add_tfm_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("tfm", "two-fluid model with KTGF: a pseudo-2D (x-z) bed");
-    t.key("width", ValueType::Real, "bed width (x)").units("m").default_value(0.15).min(0.0, false);
-    t.key("height", ValueType::Real, "domain height (z)").units("m").default_value(0.45).min(0.0, false);
-    t.key("depth", ValueType::Real, "bed depth (y), one cell").units("m").default_value(0.015).min(0.0, false);
-    t.key("nx", ValueType::Integer, "cells along x").default_value(std::int64_t{15}).min(2).max(4000);
-    t.key("nz", ValueType::Integer, "cells along z").default_value(std::int64_t{45}).min(3).max(4000);
-    t.key("rho_g", ValueType::Real, "gas density").units("kg/m^3").default_value(1.2).min(0.0, false);
-    t.key("mu_g", ValueType::Real, "gas viscosity").units("Pa s").default_value(1.8e-5).min(0.0, false);
-    t.key("rho_s", ValueType::Real, "particle density").units("kg/m^3").default_value(2526.0).min(0.0, false);
-    t.key("d", ValueType::Real, "particle diameter").units("m").default_value(2.5e-3).min(0.0, false);
-    t.key("drag", ValueType::String, "drag law (mlf drag list)").default_value(std::string("koch_hill"));
-    t.key("bed_height", ValueType::Real, "initial bed height").units("m").default_value(0.15).min(0.0, false);
-    t.key("eps_bed", ValueType::Real, "initial solids fraction of the bed").default_value(0.58).min(0.0, false).max(0.64);
-    t.key("background_velocity", ValueType::Real, "superficial gas velocity through the distributor").units("m/s").default_value(0.0).min(0.0);
-    t.key("gas_wall", ValueType::String, "side walls for the gas").default_value(std::string("no_slip")).choices({"no_slip", "free_slip"});
-    t.key("solids_wall", ValueType::String, "side walls for the solids").default_value(std::string("johnson_jackson")).choices({"no_slip", "free_slip", "johnson_jackson"});
-    t.key("specularity", ValueType::Real, "Johnson-Jackson specularity coefficient").default_value(0.5).min(0.0).max(1.0);
-    t.key("wall_restitution", ValueType::Real, "Johnson-Jackson wall restitution").default_value(0.9).min(0.0).max(1.0);
-    t.key("theta", ValueType::String, "granular temperature model").default_value(std::string("pde")).choices({"pde", "algebraic"});
-    t.key("closures", ValueType::String, "KTGF closure file from the fitting module (replaces [tfm.ktgf])");
-    t.key("convection", ValueType::String, "convection scheme").default_value(std::string("van_leer")).choices({"upwind", "van_leer", "superbee", "minmod"});
-    t.key("cfl", ValueType::Real, "Courant number limit").default_value(0.3).min(0.0, false).max(1.0);
-    t.key("dt_max", ValueType::Real, "largest time step").units("s").default_value(5e-4).min(0.0, false);
-    t.key("theta_change", ValueType::Real, "relative change of the granular energy per step that limits the next step (0: no such limit, Courant number and dt_max only)").default_value(0.1).min(0.0);
-    t.key("implicit_drag", ValueType::Boolean, "coupled implicit drag (false: explicit)").default_value(true);
-    t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.2).min(0.0, false);
-    t.key("output_interval", ValueType::Real, "time between samples and field steps").units("s").default_value(0.01).min(0.0, false);
-    t.key("fields", ValueType::Boolean, "write fields.h5/.xmf").default_value(true);
-    TableSpec& k = t.table("ktgf", "KTGF closure set (mlf tfm closures)");
-    k.key("rdf", ValueType::String, "radial distribution function").default_value(std::string("carnahan_starling"));
-    k.key("viscosity", ValueType::String, "shear viscosity").default_value(std::string("gidaspow"));
-    k.key("conductivity", ValueType::String, "granular conductivity").default_value(std::string("gidaspow"));
-    k.key("dissipation", ValueType::String, "collisional dissipation").default_value(std::string("lun"));
-    k.key("friction", ValueType::String, "frictional stress").default_value(std::string("schaeffer"));
-    k.key("e", ValueType::Real, "restitution coefficient").default_value(0.9).min(0.0, false).max(1.0);
-    k.key("slip_production", ValueType::Boolean, "Koch-Sangani slip production").default_value(false);
-    TableSpec& j = t.table_list("jets", "jets in the distributor (x centre, width, superficial velocity, start, duration)");
-    j.key("x", ValueType::Real, "jet centre").units("m").required();
-    j.key("width", ValueType::Real, "jet width").units("m").required().min(0.0, false);
-    j.key("velocity", ValueType::Real, "superficial jet velocity").units("m/s").required().min(0.0);
-    j.key("start", ValueType::Real, "start time").units("s").default_value(0.0).min(0.0);
-    j.key("duration", ValueType::Real, "duration (default: to the end)").units("s").default_value(1e30).min(0.0, false);
+namespace {
+// The [tfm] table: every key bound to the member it fills (core/case_binding.hpp). Where the
+// case's default differs from the solver's (TfmSettings), the key states it.
+const TableBinding<TfmScene>& tfm_binding() {
+    static const TableBinding<TfmScene> binding = [] {
+        TableBinding<TfmScene> t("tfm", "two-fluid model with KTGF: a pseudo-2D (x-z) bed");
+        auto phases = [](double PhaseProperties::*m) { return [m](TfmScene& s) -> double& { return s.settings.phases.*m; }; };
+        auto numerics = [](auto Numerics::*m) { return [m](TfmScene& s) -> auto& { return s.settings.numerics.*m; }; };
+        t.key("width", &TfmScene::width, "bed width (x)").units("m").min(0.0, false);
+        t.key("height", &TfmScene::height, "domain height (z)").units("m").min(0.0, false);
+        t.key("depth", &TfmScene::depth, "bed depth (y), one cell").units("m").min(0.0, false);
+        t.key("nx", &TfmScene::nx, "cells along x").min(2).max(4000);
+        t.key("nz", &TfmScene::nz, "cells along z").min(3).max(4000);
+        t.key("gas_density", phases(&PhaseProperties::rho_g), "gas density").units("kg/m^3").min(0.0, false);
+        t.key("gas_viscosity", phases(&PhaseProperties::mu_g), "gas viscosity").units("Pa s").min(0.0, false);
+        t.key("density", phases(&PhaseProperties::rho_s), "particle density").units("kg/m^3").default_value(2526.0).min(0.0, false);
+        t.key("diameter", phases(&PhaseProperties::d), "particle diameter").units("m").default_value(2.5e-3).min(0.0, false);
+        t.key("drag", [](TfmScene& s) -> std::string& { return s.settings.drag; }, "drag law (mlf drag list)")
+            .default_value(std::string("koch_hill"));
+        t.key("bed_height", &TfmScene::bed_height, "initial bed height").units("m").min(0.0, false);
+        t.key("packing", &TfmScene::eps_bed, "initial solids fraction of the bed").min(0.0, false).max(0.64);
+        t.key("background_velocity", &TfmScene::background_velocity, "superficial gas velocity through the distributor")
+            .units("m/s").min(0.0);
+        t.choice("gas_wall", &TfmScene::gas_wall, grid::wall_kind_names(), "side walls for the gas");
+        t.choice("solids_wall", [](TfmScene& s) -> SolidsWall& { return s.settings.solids_wall; }, solids_wall_names(),
+                 "side walls for the solids")
+            .default_value(std::string("johnson_jackson"));
+        t.key("specularity", [](TfmScene& s) -> double& { return s.settings.jj_wall.specularity; },
+              "Johnson-Jackson specularity coefficient").min(0.0).max(1.0);
+        t.key("wall_restitution", [](TfmScene& s) -> double& { return s.settings.jj_wall.e_w; },
+              "Johnson-Jackson wall restitution").min(0.0).max(1.0);
+        t.choice("theta", [](TfmScene& s) -> ThetaModel& { return s.settings.theta_model; }, theta_model_names(),
+                 "granular temperature model");
+        t.key("closures", &TfmScene::closures, "KTGF closure file from the fitting module (replaces [tfm.ktgf])").optional();
+        t.choice("convection", numerics(&Numerics::convection), grid::limiter_names(), "convection scheme");
+        t.key("cfl", numerics(&Numerics::cfl), "Courant number limit").min(0.0, false).max(1.0);
+        t.key("dt_max", numerics(&Numerics::dt_max), "largest time step").units("s").default_value(5e-4).min(0.0, false);
+        t.key("theta_change", numerics(&Numerics::max_theta_change),
+              "relative change of the granular energy per step that limits the next step (0: no such limit, Courant "
+              "number and dt_max only)")
+            .min(0.0);
+        t.key("implicit_drag", numerics(&Numerics::implicit_drag), "coupled implicit drag (false: explicit)");
+        t.key("end_time", &TfmScene::end_time, "simulated time").units("s").min(0.0, false);
+        t.key("output_interval", &TfmScene::output_interval, "time between samples and field steps").units("s").min(0.0, false);
+        t.key("fields", &TfmScene::write_fields, "write fields.h5/.xmf");
+        t.renamed("rho_g", "gas_density").renamed("mu_g", "gas_viscosity").renamed("rho_s", "density");
+        t.renamed("d", "diameter").renamed("eps_bed", "packing");
+        auto& k = t.table("ktgf", "KTGF closure set (mlf tfm closures)");
+        auto& n = k.within(&TfmScene::ktgf_names);
+        n.key("rdf", &ktgf::KtgfModelNames::rdf, "radial distribution function");
+        n.key("viscosity", &ktgf::KtgfModelNames::viscosity, "shear viscosity");
+        n.key("conductivity", &ktgf::KtgfModelNames::conductivity, "granular conductivity");
+        n.key("dissipation", &ktgf::KtgfModelNames::dissipation, "collisional dissipation");
+        n.key("frictional_stress", &ktgf::KtgfModelNames::friction, "frictional stress model");
+        k.renamed("friction", "frictional_stress");
+        k.key("e", &TfmScene::restitution, "restitution coefficient").min(0.0, false).max(1.0);
+        k.key("slip_production", &TfmScene::slip_production, "Koch-Sangani slip production");
+        auto& j = t.table_list("jets", &TfmScene::jets, "jets in the distributor (x centre, width, superficial velocity, start, duration)");
+        j.key("x", &grid::Jet::centre_a, "jet centre").units("m").required();
+        j.key("width", &grid::Jet::width, "jet width").units("m").required().min(0.0, false);
+        j.key("velocity", &grid::Jet::velocity, "superficial jet velocity").units("m/s").required().min(0.0);
+        j.key("start", &grid::Jet::start, "start time").units("s").min(0.0);
+        j.key("duration", &grid::Jet::duration, "duration (default: to the end)").units("s").default_value(1e30).min(0.0, false);
+        return t;
+    }();
+    return binding;
 }
 
-namespace {
-ktgf::KtgfSet ktgf_from_case(const CaseTable& t) {
-    if (t.has("closures")) return ktgf::make_ktgf_set(ktgf::read_ktgf_closure_file(t.string("closures")));
-    const CaseTable& k = t.table("ktgf");
-    ktgf::KtgfModelNames n{k.string("rdf"), k.string("viscosity"), k.string("conductivity"), k.string("dissipation"),
-                           k.string("friction")};
+ktgf::KtgfSet ktgf_set(const TfmScene& sc) {
+    if (!sc.closures.empty()) return ktgf::make_ktgf_set(ktgf::read_ktgf_closure_file(sc.closures));
     ktgf::KtgfCoefficients c;
-    c.e = k.real("e");
-    ktgf::KtgfSet set = ktgf::make_ktgf_set(n, c);
-    set.use_slip_production = k.boolean("slip_production");
+    c.e = sc.restitution;
+    ktgf::KtgfSet set = ktgf::make_ktgf_set(sc.ktgf_names, c);
+    set.use_slip_production = sc.slip_production;
     return set;
 }
 }  // namespace
 
+void add_tfm_schema(CaseSchema& schema) { schema.add(tfm_binding().spec()); }
+
 TfmScene tfm_scene_from_case(const CaseTable& t) {
-    TfmScene sc;
+    TfmScene sc = tfm_binding().read(t);
     TfmSettings& s = sc.settings;
-    const int nx = static_cast<int>(t.integer("nx")), nz = static_cast<int>(t.integer("nz"));
-    s.grid = grid::StaggeredGrid({nx, 1, nz}, {t.real("width") / nx, t.real("depth"), t.real("height") / nz});
-    const auto gas_wall = t.string("gas_wall") == "free_slip" ? grid::BoundaryKind::FreeSlipWall : grid::BoundaryKind::NoSlipWall;
-    for (int side = 0; side < 2; ++side) s.bc.face(0, side).kind = gas_wall;
+    s.grid = grid::StaggeredGrid({sc.nx, 1, sc.nz}, {sc.width / sc.nx, sc.depth, sc.height / sc.nz});
+    for (int side = 0; side < 2; ++side) s.bc.face(0, side).kind = sc.gas_wall;
     auto& inlet = s.bc.face(2, 0);
     inlet.kind = grid::BoundaryKind::Inlet;
-    inlet.background_velocity = t.real("background_velocity");
-    if (t.table_lists().count("jets"))
-        for (const CaseTable& j : t.table_list("jets"))
-            inlet.jets.push_back(grid::Jet{j.real("x"), 0.0, j.real("width"), 0.0, j.real("velocity"), j.real("start"),
-                                           j.real("duration")});
+    inlet.background_velocity = sc.background_velocity;
+    inlet.jets = sc.jets;
     s.bc.face(2, 1).kind = grid::BoundaryKind::PressureOutlet;
-    s.phases = PhaseProperties{t.real("rho_g"), t.real("mu_g"), t.real("rho_s"), t.real("d"), 9.81};
-    s.drag = t.string("drag");
-    s.ktgf = ktgf_from_case(t);
-    s.theta_model = theta_model_from_string(t.string("theta"));
-    s.solids_wall = solids_wall_from_string(t.string("solids_wall"));
-    s.jj_wall = ktgf::JohnsonJacksonWall{t.real("specularity"), t.real("wall_restitution"), 0.63};
-    s.numerics.convection = grid::limiter_from_string(t.string("convection"));
-    s.numerics.cfl = t.real("cfl");
-    s.numerics.dt_max = t.real("dt_max");
+    s.ktgf = ktgf_set(sc);
     s.numerics.dt_initial = std::min(s.numerics.dt_initial, s.numerics.dt_max);
-    s.numerics.implicit_drag = t.boolean("implicit_drag");
-    s.numerics.max_theta_change = t.real("theta_change");
-    sc.bed_height = t.real("bed_height");
-    sc.eps_bed = t.real("eps_bed");
-    sc.end_time = t.real("end_time");
-    sc.output_interval = t.real("output_interval");
-    sc.write_fields = t.boolean("fields");
     validate(s);
     make_drag_law(s.drag);  // unknown names fail here, before any work
     return sc;

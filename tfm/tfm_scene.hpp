@@ -6,6 +6,7 @@
 // series.csv (time, dt, bubble size and position, pressure drop, solids mass) and bubbles.csv.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/case_file.hpp"
 #include "core/manifest.hpp"
@@ -14,7 +15,18 @@
 namespace mlf::tfm {
 
 struct TfmScene {
-    TfmSettings settings;
+    TfmSettings settings;  // built from the keys below and the solver's own ones
+    // the pseudo-2D box and its grid, the distributor and the side walls, as the case gives them
+    double width = 0.15, height = 0.45, depth = 0.015;  // m
+    int nx = 15, nz = 45;
+    double background_velocity = 0.0;  // superficial, m/s
+    std::vector<grid::Jet> jets;
+    grid::BoundaryKind gas_wall = grid::BoundaryKind::NoSlipWall;
+    // the KTGF closure set: a closure file, or names and restitution ([tfm.ktgf])
+    std::string closures;
+    ktgf::KtgfModelNames ktgf_names;
+    double restitution = 0.9;
+    bool slip_production = false;
     double bed_height = 0.15;   // m
     double eps_bed = 0.58;      // initial solids fraction of the bed
     double end_time = 0.2;      // s

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "closures/ktgf/ktgf_set.hpp"
+#include "core/enum_names.hpp"
 #include "core/grid/boundary.hpp"
 #include "core/grid/staggered_grid.hpp"
 #include "core/grid/tvd.hpp"
@@ -25,8 +26,10 @@ enum class ThetaModel { Pde, Algebraic };
 // Solids boundary condition on the side walls (x faces); the gas uses the BoundaryConditions kind.
 enum class SolidsWall { NoSlip, FreeSlip, JohnsonJackson };
 
-ThetaModel theta_model_from_string(const std::string& name);   // "pde" | "algebraic"
-SolidsWall solids_wall_from_string(const std::string& name);   // "no_slip" | "free_slip" | "johnson_jackson"
+const EnumNames<ThetaModel>& theta_model_names();  // "pde", "algebraic"
+const EnumNames<SolidsWall>& solids_wall_names();  // "no_slip", "free_slip", "johnson_jackson"
+ThetaModel theta_model_from_string(const std::string& name);
+SolidsWall solids_wall_from_string(const std::string& name);
 
 struct Numerics {
     grid::Limiter convection = grid::Limiter::VanLeer;

@@ -24,18 +24,22 @@ const char* to_string(DtLimit limit) {
     return names[static_cast<std::size_t>(limit)];
 }
 
-ThetaModel theta_model_from_string(const std::string& name) {
-    if (name == "pde") return ThetaModel::Pde;
-    if (name == "algebraic") return ThetaModel::Algebraic;
-    throw InputError(fmt::format("unknown granular temperature model '{}'; known: pde, algebraic", name));
+const EnumNames<ThetaModel>& theta_model_names() {
+    static const EnumNames<ThetaModel> names{{"pde", ThetaModel::Pde}, {"algebraic", ThetaModel::Algebraic}};
+    return names;
 }
 
-SolidsWall solids_wall_from_string(const std::string& name) {
-    if (name == "no_slip") return SolidsWall::NoSlip;
-    if (name == "free_slip") return SolidsWall::FreeSlip;
-    if (name == "johnson_jackson") return SolidsWall::JohnsonJackson;
-    throw InputError(fmt::format("unknown solids wall '{}'; known: no_slip, free_slip, johnson_jackson", name));
+const EnumNames<SolidsWall>& solids_wall_names() {
+    static const EnumNames<SolidsWall> names{
+        {"no_slip", SolidsWall::NoSlip}, {"free_slip", SolidsWall::FreeSlip}, {"johnson_jackson", SolidsWall::JohnsonJackson}};
+    return names;
 }
+
+ThetaModel theta_model_from_string(const std::string& name) {
+    return value_of(theta_model_names(), name, "granular temperature model");
+}
+
+SolidsWall solids_wall_from_string(const std::string& name) { return value_of(solids_wall_names(), name, "solids wall"); }
 
 void validate(const TfmSettings& s) {
     using grid::BoundaryKind;

@@ -10,7 +10,7 @@
 
 #include "closures/drag_law.hpp"
 #include "core/atomic_file.hpp"
-#include "core/case_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/timer.hpp"
@@ -43,51 +43,45 @@ std::string check_law_names(const CaseValue& v) {
 }
 }  // namespace
 
-void add_compare_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("compare", "drag-law comparison: F_d of several laws over phi and Re");
-    t.key("laws", ValueType::StringList,
-          "drag laws by name (mlf drag list), fitted:LAW.toml, or fitted:@fit for this run's [fit] law")
-        .default_value(default_compare_laws())
-        .non_empty()
-        .check(check_law_names);
-    t.key("re", ValueType::RealList, "Reynolds numbers of the curves against phi").default_value(std::vector<double>{1, 10, 100, 300}).min(0.0);
-    t.key("phi_at", ValueType::RealList, "solid fractions of the curves against Re")
-        .default_value(std::vector<double>{0.1, 0.3, 0.5})
-        .min(0.0, false)
-        .max(1.0, false);
-    t.key("phi_min", ValueType::Real, "lower end of the phi axis").default_value(0.01).min(0.0, false).max(1.0, false);
-    t.key("phi_max", ValueType::Real, "upper end of the phi axis").default_value(0.64).min(0.0, false).max(1.0, false);
-    t.key("n_phi", ValueType::Integer, "points on the phi axis").default_value(std::int64_t{128}).min(2).max(100000);
-    t.key("re_min", ValueType::Real, "lower end of the Re axis").default_value(0.1).min(0.0, false);
-    t.key("re_max", ValueType::Real, "upper end of the Re axis").default_value(1000.0).min(0.0, false);
-    t.key("n_re", ValueType::Integer, "points on the Re axis").default_value(std::int64_t{96}).min(2).max(100000);
-    t.key("plots", ValueType::Boolean, "draw the charts with matplotlib").default_value(true);
-    t.key("data", ValueType::String, "drag table to compare the laws with (CSV or HDF5: phi, re, F_d, optional sigma)")
-        .check([](const CaseValue& v) {
-            const auto& f = std::get<std::string>(v);
-            if (!f.empty() && f.front() == '@') return std::string();  // another stage's output (@lbm)
-            return std::filesystem::is_regular_file(f) ? std::string()
-                                                       : fmt::format("data table '{}' does not exist", f);
-        });
-    t.key("data_target", ValueType::String, "column of the data table").default_value(std::string("F_d")).choices({"F_d", "F_t"});
-    t.key("bench", ValueType::String, "Google Benchmark JSON of bench_drag_laws: chart of cost against deviation");
+namespace {
+// The [compare] table: every key bound to the member it fills (core/case_binding.hpp).
+const TableBinding<DragCompareSettings>& compare_binding() {
+    using S = DragCompareSettings;
+    static const TableBinding<S> binding = [] {
+        TableBinding<S> t("compare", "drag-law comparison: F_d of several laws over phi and Re");
+        t.key("laws", &S::laws, "drag laws by name (mlf drag list), fitted:LAW.toml, or fitted:@fit for this run's [fit] law")
+            .default_value(default_compare_laws())
+            .non_empty()
+            .check(check_law_names);
+        t.key("re", &S::re, "Reynolds numbers of the curves against phi").min(0.0);
+        t.key("phi_at", &S::phi_at, "solid fractions of the curves against Re").min(0.0, false).max(1.0, false);
+        t.key("phi_min", &S::phi_min, "lower end of the phi axis").min(0.0, false).max(1.0, false);
+        t.key("phi_max", &S::phi_max, "upper end of the phi axis").min(0.0, false).max(1.0, false);
+        t.key("n_phi", &S::n_phi, "points on the phi axis").min(2).max(100000);
+        t.key("re_min", &S::re_min, "lower end of the Re axis").min(0.0, false);
+        t.key("re_max", &S::re_max, "upper end of the Re axis").min(0.0, false);
+        t.key("n_re", &S::n_re, "points on the Re axis").min(2).max(100000);
+        t.key("plots", &S::plots, "draw the charts with matplotlib");
+        t.key("data", &S::data, "drag table to compare the laws with (CSV or HDF5: phi, re, F_d, optional sigma)")
+            .optional()
+            .check([](const CaseValue& v) {
+                const auto& f = std::get<std::string>(v);
+                if (!f.empty() && f.front() == '@') return std::string();  // another stage's output (@lbm)
+                return std::filesystem::is_regular_file(f) ? std::string()
+                                                           : fmt::format("data table '{}' does not exist", f);
+            });
+        t.key("data_target", &S::data_target, "column of the data table").choices({"F_d", "F_t"});
+        t.key("bench", &S::bench, "Google Benchmark JSON of bench_drag_laws: chart of cost against deviation").optional();
+        return t;
+    }();
+    return binding;
 }
+}  // namespace
+
+void add_compare_schema(CaseSchema& schema) { schema.add(compare_binding().spec()); }
 
 DragCompareSettings compare_settings_from_case(const CaseTable& c) {
-    DragCompareSettings s;
-    s.laws = c.strings("laws");
-    s.re = c.reals("re");
-    s.phi_at = c.reals("phi_at");
-    s.phi_min = c.real("phi_min");
-    s.phi_max = c.real("phi_max");
-    s.n_phi = static_cast<int>(c.integer("n_phi"));
-    s.re_min = c.real("re_min");
-    s.re_max = c.real("re_max");
-    s.n_re = static_cast<int>(c.integer("n_re"));
-    s.plots = c.boolean("plots");
-    if (c.has("data")) s.data = c.string("data");
-    s.data_target = c.string("data_target");
-    if (c.has("bench")) s.bench = c.string("bench");
+    DragCompareSettings s = compare_binding().read(c);
     if (s.phi_min >= s.phi_max)
         throw InputError(fmt::format("{}: compare.phi_min ({}) must be below compare.phi_max ({})", c.path(),
                                      s.phi_min, s.phi_max));

@@ -300,7 +300,7 @@ void tfm_scene_from_dpm(Case& c, Manifest& m) {
     const auto cells = d.integers("cells");
     const CaseTable& sp = species.front();
     const CaseTable& gas = d.table("gas");
-    const double v_p = std::numbers::pi / 6.0 * std::pow(sp.real("d"), 3);
+    const double v_p = std::numbers::pi / 6.0 * std::pow(sp.real("diameter"), 3);
     const double bed_height = static_cast<double>(scene.particle_count()) * v_p / (scene.packing * box[0] * box[1]);
     std::vector<std::string> taken;
     auto take = [&](const std::string& key, CaseValue value) { take_unless_given(t, key, std::move(value), taken); };
@@ -309,15 +309,12 @@ void tfm_scene_from_dpm(Case& c, Manifest& m) {
     take("height", box[2]);
     take("nx", cells[0]);
     take("nz", cells[2]);
-    take("d", sp.real("d"));
-    take("rho_s", sp.real("rho"));
-    take("rho_g", gas.real("rho"));
-    take("mu_g", gas.real("mu"));
-    take("background_velocity", gas.real("background_velocity"));
-    take("gas_wall", gas.string("wall"));
+    for (const char* key : {"diameter", "density"}) take(key, sp.real(key));
+    for (const char* key : {"gas_density", "gas_viscosity", "background_velocity"}) take(key, gas.real(key));
+    take("gas_wall", gas.string("gas_wall"));
     take("drag", d.string("drag"));
     take("bed_height", bed_height);
-    take("eps_bed", scene.packing);
+    take("packing", scene.packing);
     take("end_time", d.real("end_time"));
     // Also with a closure file: the standard-closure twin of the pipeline drops the file and then
     // uses [tfm.ktgf], which should describe the same particles.
@@ -354,8 +351,7 @@ void ktgf_from_dpm(Case& c, Manifest& m) {
     const CaseTable& contact = d.table("contact");
     std::vector<std::string> taken;
     auto take = [&](const std::string& key, CaseValue value) { take_unless_given(k, key, std::move(value), taken); };
-    take("diameter", species.front().real("d"));
-    take("density", species.front().real("rho"));
+    for (const char* key : {"diameter", "density"}) take(key, species.front().real(key));
     take("k_n", contact.real("k_n"));
     take("e_n", contact.real("e_n"));
     take("contact_end", contact.string("contact_end"));

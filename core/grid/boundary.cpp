@@ -22,6 +22,12 @@ double overlap(double lo0, double hi0, double lo1, double hi1) {
 
 std::string to_string(BoundaryKind kind) { return kind_names()[static_cast<int>(kind)]; }
 
+const EnumNames<BoundaryKind>& wall_kind_names() {
+    static const EnumNames<BoundaryKind> names{{to_string(BoundaryKind::NoSlipWall), BoundaryKind::NoSlipWall},
+                                               {to_string(BoundaryKind::FreeSlipWall), BoundaryKind::FreeSlipWall}};
+    return names;
+}
+
 BoundaryKind boundary_kind_from_string(const std::string& name) {
     const auto& names = kind_names();
     for (std::size_t i = 0; i < names.size(); ++i)

@@ -13,6 +13,7 @@
 // An axis can instead be periodic: its two faces are identified (face index 0 ≡ n along it, the
 // kinds of those two faces are then ignored: no inflow, no outlet), as in the periodic boxes of
 // homogeneous cooling and of periodic (lateral) bed sections.
+#include "core/enum_names.hpp"
 #include <array>
 #include <limits>
 #include <string>
@@ -25,6 +26,8 @@ enum class BoundaryKind { NoSlipWall, FreeSlipWall, Inlet, PressureOutlet };
 std::string to_string(BoundaryKind kind);
 // "no_slip", "free_slip", "inlet", "pressure_outlet"; throws InputError naming the nearest choice.
 BoundaryKind boundary_kind_from_string(const std::string& name);
+// The two wall kinds by name ("no_slip", "free_slip"): the choices of a side-wall case key.
+const EnumNames<BoundaryKind>& wall_kind_names();
 
 // A jet or spout: a rectangle on an inlet face, centred at (centre_a, centre_b) along the face's
 // two tangential axes (in increasing axis order: for a z-face, a = x and b = y), `width` along a

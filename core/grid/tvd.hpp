@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "core/enum_names.hpp"
 #include "core/errors.hpp"
 #include "core/strings.hpp"
 
@@ -47,24 +48,16 @@ inline double tvd_upwinded(Limiter l, double vel, double ll, double lc, double r
     return vel >= 0.0 ? tvd_face_value(l, ll, lc, rc) : tvd_face_value(l, rr, rc, lc);
 }
 
-inline std::string to_string(Limiter l) {
-    switch (l) {
-        case Limiter::Upwind: return "upwind";
-        case Limiter::VanLeer: return "van_leer";
-        case Limiter::Superbee: return "superbee";
-        case Limiter::Minmod: return "minmod";
-    }
-    return "?";
+inline const EnumNames<Limiter>& limiter_names() {
+    static const EnumNames<Limiter> names{{"upwind", Limiter::Upwind},
+                                          {"van_leer", Limiter::VanLeer},
+                                          {"superbee", Limiter::Superbee},
+                                          {"minmod", Limiter::Minmod}};
+    return names;
 }
 
-inline Limiter limiter_from_string(const std::string& name) {
-    const std::vector<std::string> known{"upwind", "van_leer", "superbee", "minmod"};
-    if (name == "upwind") return Limiter::Upwind;
-    if (name == "van_leer") return Limiter::VanLeer;
-    if (name == "superbee") return Limiter::Superbee;
-    if (name == "minmod") return Limiter::Minmod;
-    throw InputError(fmt::format("unknown convection scheme '{}'{}; known: {}", name, did_you_mean(name, known),
-                                 join(known, ", ")));
-}
+inline std::string to_string(Limiter l) { return name_of(limiter_names(), l); }
+
+inline Limiter limiter_from_string(const std::string& name) { return value_of(limiter_names(), name, "convection scheme"); }
 
 }  // namespace mlf::grid

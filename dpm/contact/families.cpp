@@ -1,6 +1,5 @@
 #include "dpm/contact/families.hpp"
 
-#include "core/case_file.hpp"
 
 namespace mlf::dpm {
 
@@ -66,39 +65,6 @@ ContactFamilies resolve_contact_families(const ContactModelNames& n, bool clip) 
 }
 
 std::string to_string(NormalKind k) { return k == NormalKind::Linear ? "linear" : "hertz"; }
-
-void add_contact_family_keys(TableSpec& t) {
-    t.key("normal", ValueType::String, "normal contact family (dpm/contact/): linear spring-dashpot or Hertz-Mindlin")
-        .default_value(std::string("linear"))
-        .choices(normal_families().names());
-    t.key("tangential", ValueType::String, "tangential contact family: Coulomb-limited spring, or none (smooth)")
-        .default_value(std::string("coulomb"))
-        .choices(tangential_families().names());
-    t.key("rolling", ValueType::String, "rolling resistance family: none, or constant torque mu_r R* |F_n|")
-        .default_value(std::string("none"))
-        .choices(rolling_families().names());
-    t.key("cohesion", ValueType::String, "cohesion family").default_value(std::string("none")).choices(cohesion_families().names());
-    t.key("rolling_friction", ValueType::Real, "rolling friction coefficient mu_r (rolling = \"constant\"; pairs and walls)")
-        .default_value(0.0)
-        .min(0.0)
-        .max(1.0);
-    t.key("youngs_modulus", ValueType::Real, "Young's modulus of the particles and walls (normal = \"hertz\")")
-        .units("Pa")
-        .default_value(6.3e10)
-        .min(1e4)
-        .max(1e12);
-    t.key("poisson_ratio", ValueType::Real, "Poisson ratio (normal = \"hertz\")").default_value(0.25).min(0.0, false).max(0.5, false);
-    t.key("impact_speed", ValueType::Real,
-          "characteristic impact speed at which the Hertz collision time sets the time step (normal = \"hertz\")")
-        .units("m/s")
-        .default_value(1.0)
-        .min(0.0, false)
-        .max(100.0);
-}
-
-ContactModelNames contact_model_names(const CaseTable& t) {
-    return {t.string("normal"), t.string("tangential"), t.string("rolling"), t.string("cohesion")};
-}
 
 namespace {
 template <bool Clip, class N>

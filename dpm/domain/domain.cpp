@@ -10,17 +10,15 @@
 
 namespace mlf::dpm {
 
-Boundary boundary_from_string(const std::string& name) {
-    if (name == "walls") return Boundary::Walls;
-    if (name == "periodic") return Boundary::Periodic;
-    if (name == "lees_edwards") return Boundary::LeesEdwards;
-    throw InputError(fmt::format("unknown boundary '{}'{}; known: walls, periodic, lees_edwards", name,
-                                 did_you_mean(name, {"walls", "periodic", "lees_edwards"})));
+const EnumNames<Boundary>& boundary_names() {
+    static const EnumNames<Boundary> names{
+        {"walls", Boundary::Walls}, {"periodic", Boundary::Periodic}, {"lees_edwards", Boundary::LeesEdwards}};
+    return names;
 }
 
-std::string to_string(Boundary b) {
-    return b == Boundary::Walls ? "walls" : b == Boundary::Periodic ? "periodic" : "lees_edwards";
-}
+Boundary boundary_from_string(const std::string& name) { return value_of(boundary_names(), name, "boundary"); }
+
+std::string to_string(Boundary b) { return name_of(boundary_names(), b); }
 
 void check_domain(const Domain& d) {
     for (int a = 0; a < 3; ++a)

@@ -10,13 +10,15 @@
 // Useful combinations: walls everywhere (a fluidised bed, pseudo-2D when thin in y); periodic x
 // with walls in y and z (a channel); fully periodic (homogeneous cooling); Lees–Edwards z with
 // periodic x and periodic or walled y (simple shear, with or without side walls).
+#include "core/enum_names.hpp"
 #include <array>
 #include <string>
 
 namespace mlf::dpm {
 
 enum class Boundary { Walls, Periodic, LeesEdwards };
-Boundary boundary_from_string(const std::string& name);  // "walls" | "periodic" | "lees_edwards"
+const EnumNames<Boundary>& boundary_names();  // "walls", "periodic", "lees_edwards"
+Boundary boundary_from_string(const std::string& name);
 std::string to_string(Boundary b);
 
 struct Domain {

@@ -69,7 +69,7 @@ velocity = 6.0
 start = 0.01
 duration = 0.03
 [dpm.output]
-interval = 0.005
+output_interval = 0.005
 snapshot_interval = 0.02
 checkpoint_interval = 0.03
 average_start = 0.01
@@ -102,7 +102,7 @@ TEST(DpmScene, BadInputNamesTheKey) {
     EXPECT_NE(error_of("[dpm]\nend_time = 0.2\n[[dpm.species]]\ncount = 10\n[dpm.ramp]\nvelocities = [0.5, 1.0, 1.5]\n")
                   .find("ramp"),
               std::string::npos);
-    EXPECT_NE(error_of("[dpm]\n[[dpm.species]]\ncount = 10\n[dpm.gas]\nwal = \"no_slip\"\n").find("wall"),
+    EXPECT_NE(error_of("[dpm]\n[[dpm.species]]\ncount = 10\n[dpm.gas]\ngas_wal = \"no_slip\"\n").find("gas_wall"),
               std::string::npos);
 }
 

@@ -52,6 +52,22 @@ TEST(DragTable, ReadsUserCsvWithAndWithoutSigma) {
     EXPECT_THROW(read_drag_table(scratch("z.csv", "phi,re,F_d,sigma\n0.2,5,4.5,0\n")), InputError);
 }
 
+// Columns are read by name: an mlf drag table with its columns in another order (and an extra
+// column in between) gives the same data.
+TEST(DragTable, ColumnsAreReadByNameInAnyOrder) {
+    const auto a = scratch("ordered.csv", "phi,re,F_d,F_t,F_d_stderr\n0.2,5,4.5,5.625,0.05\n0.3,10,7,10,0.1\n");
+    const auto b = scratch("reordered.csv", "F_d_stderr,box,F_t,re,F_d,phi\n0.05,32,5.625,5,4.5,0.2\n0.1,32,10,10,7,0.3\n");
+    const DragData x = read_drag_table(a), y = read_drag_table(b);
+    ASSERT_EQ(x.size(), y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        EXPECT_DOUBLE_EQ(x.phi[i], y.phi[i]);
+        EXPECT_DOUBLE_EQ(x.re[i], y.re[i]);
+        EXPECT_DOUBLE_EQ(x.F_d(i), y.F_d(i));
+        EXPECT_DOUBLE_EQ(x.sigma[i], y.sigma[i]);
+    }
+    EXPECT_DOUBLE_EQ(y.F_d(1), 7.0);
+}
+
 TEST(DragTable, ReadsHdf5) {
     const auto f = scratch("t.h5");
     {

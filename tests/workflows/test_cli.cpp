@@ -83,6 +83,34 @@ TEST(Cli, MisspeltCaseKeyExitsTwoAndWritesNothing) {
     fs::remove_all(dir);
 }
 
+// One name per physical quantity: the old names are refused by `check` and `run` alike, each
+// naming file, line and the key that replaced it.
+TEST(Cli, RenamedKeysExitTwoNamingTheirSuccessor) {
+    const fs::path dir = temp_dir("renamed");
+    const fs::path case_file = dir / "old.toml";
+    std::ofstream(case_file) << "[lbm]\nphi = [0.1]\nd = [16]\nrho_gas = 1.2\n"
+                                "[dpm]\n[[dpm.species]]\nd = 1e-3\nrho = 2500.0\nbed_height = 0.01\n"
+                                "[dpm.gas]\nmu = 1.8e-5\nwall = \"no_slip\"\n"
+                                "[tfm]\nrho_s = 2500.0\neps_bed = 0.6\nmu_g = 1.8e-5\n";
+    for (const char* command : {"check ", "run "}) {
+        const fs::path out = dir / "out";
+        const auto r = run(command + case_file.string() + (std::string(command) == "run " ? " --out " + out.string() : ""));
+        EXPECT_EQ(r.status, 2) << r.out;
+        for (const char* expected : {"old.toml:3: 'lbm.d': [lbm] d was renamed to [lbm] cells_per_diameter",
+                                     "old.toml:4: 'lbm.rho_gas': [lbm] rho_gas was renamed to [lbm] gas_density",
+                                     "old.toml:7: 'dpm.species[0].d': [dpm.species] d was renamed to [dpm.species] diameter",
+                                     "old.toml:8: 'dpm.species[0].rho': [dpm.species] rho was renamed to [dpm.species] density",
+                                     "old.toml:11: 'dpm.gas.mu': [dpm.gas] mu was renamed to [dpm.gas] gas_viscosity",
+                                     "old.toml:12: 'dpm.gas.wall': [dpm.gas] wall was renamed to [dpm.gas] gas_wall",
+                                     "old.toml:14: 'tfm.rho_s': [tfm] rho_s was renamed to [tfm] density",
+                                     "old.toml:15: 'tfm.eps_bed': [tfm] eps_bed was renamed to [tfm] packing",
+                                     "old.toml:16: 'tfm.mu_g': [tfm] mu_g was renamed to [tfm] gas_viscosity"})
+            EXPECT_NE(r.out.find(expected), std::string::npos) << command << ": " << expected << "\n" << r.out;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CheckPrintsTheResolvedCase) {
     const fs::path dir = temp_dir("check");
     const fs::path case_file = dir / "ok.toml";

@@ -89,9 +89,9 @@ std::string dpm_case(double end_time, bool workflow, const std::string& gas = ""
     std::ostringstream s;
     if (workflow) s << "[workflow]\nstages = [\"dpm\"]\nreport = false\n";
     s << "[dpm]\nbox = [0.04, 0.01, 0.12]\ncells = [4, 1, 12]\ndrag = \"bvk\"\nend_time = " << end_time << "\n"
-      << "[[dpm.species]]\nd = 2.5e-3\nrho = 2526.0\nbed_height = 0.03\n"
+      << "[[dpm.species]]\ndiameter = 2.5e-3\ndensity = 2526.0\nbed_height = 0.03\n"
       << "[dpm.contact]\nk_n = 1e4\ne_n = 0.9\ndt_fraction = 0.1\n[dpm.gas]\nbackground_velocity = 1.0\n" << gas
-      << "[dpm.output]\ninterval = 0.005\nsnapshot_interval = 0.01\naverage_start = 0.02\ncheckpoint_interval = 0.01\n";
+      << "[dpm.output]\noutput_interval = 0.005\nsnapshot_interval = 0.01\naverage_start = 0.02\ncheckpoint_interval = 0.01\n";
     return s.str();
 }
 
