@@ -20,6 +20,7 @@ mlf_add_module(core
     grid/boundary.cpp
     grid/pressure_solver.cpp
     hdf5_file.cpp
+    checkpoint.cpp
     xdmf.cpp
   DEPENDS
     Eigen3::Eigen fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json mlf_hdf5)

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "closures/drag_law.hpp"
+#include "core/checkpoint.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/interrupt.hpp"
@@ -185,6 +186,7 @@ void save_checkpoint(const std::filesystem::path& out, const CfdDem& sim, const 
         sim.save(f);
         rec.save(f);
         coverage.save(f, "/drag_coverage");
+        seal_checkpoint(f, "dpm", checkpoint_version("dpm"));
     });
 }
 
@@ -223,6 +225,7 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
     const bool resumed = resume && std::filesystem::exists(out / "checkpoint.h5");
     if (resumed) {
         const Hdf5File f = Hdf5File::open_read(out / "checkpoint.h5");
+        verify_checkpoint(f, "dpm", checkpoint_version("dpm"));
         sim->restore(f);
         rec.load(f);
         coverage.load(f, "/drag_coverage");

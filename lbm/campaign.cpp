@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/case_binding.hpp"
+#include "core/checkpoint.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
@@ -357,10 +358,7 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
     const auto checkpoint = m.path("lbm_checkpoint.json");
     nlohmann::json rows = nlohmann::json::array();
     if (resume && std::filesystem::exists(checkpoint)) {
-        std::ifstream in(checkpoint);
-        rows = nlohmann::json::parse(in, nullptr, false);
-        if (rows.is_discarded() || !rows.is_array())
-            throw InputError(fmt::format("{}: not a valid LBM checkpoint; remove it or run without --resume", checkpoint.string()));
+        rows = read_json_checkpoint(checkpoint, "lbm");
         spdlog::info("lbm: resuming with {} points done", rows.size());
     }
     std::set<std::string> done;
@@ -432,7 +430,7 @@ void run_campaign(const CampaignSettings& s, Manifest& m, bool resume) {
                         {"pair", {{"d_coarse_lattice", r.d_coarse}, {"d_fine_lattice", r.d_fine},
                                   {"F_d_coarse", r.F_coarse}, {"F_d_fine", r.F_fine}, {"correction", r.correction},
                                   {"budget_short", r.budget_short}}}});
-        write_file_atomic(checkpoint, rows.dump(1) + "\n");
+        write_file_atomic(checkpoint, json_checkpoint_text("lbm", rows));
     }
     progress.finish();
     const double spent = spent_before + clock.seconds();

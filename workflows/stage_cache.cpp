@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.hpp"
+#include "core/checkpoint.hpp"
 #include "core/errors.hpp"
 
 namespace mlf {
@@ -60,6 +61,10 @@ bool StageCache::is_fresh(const std::string& stage, const std::string& hash) con
     if (!rec.is_object() || rec.value("status", "") != "complete" || rec.value("hash", "") != hash) return false;
     for (const auto& f : rec.value("files", nlohmann::json::array()))
         if (!std::filesystem::exists(stage_dir(stage) / f.get<std::string>())) return false;
+    // A hit trusts the stage's checkpoints: each must still be the file it wrote (exit 2 otherwise).
+    for (const auto& f : rec.value("files", nlohmann::json::array()))
+        if (const auto file = stage_dir(stage) / f.get<std::string>(); is_checkpoint_file(file))
+            verify_checkpoint_file(file);
     return true;
 }
 

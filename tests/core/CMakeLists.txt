@@ -1,5 +1,6 @@
 mlf_add_test(test_case_file SOURCES test_case_file.cpp DEPENDS mlf::core LABELS unit)
 mlf_add_test(test_case_binding SOURCES test_case_binding.cpp DEPENDS mlf::core LABELS unit)
+mlf_add_test(test_checkpoint SOURCES test_checkpoint.cpp DEPENDS mlf::core LABELS unit)
 mlf_add_test(test_hdf5_file SOURCES test_hdf5_file.cpp DEPENDS mlf::core LABELS unit)
 mlf_add_test(test_xdmf SOURCES test_xdmf.cpp DEPENDS mlf::core LABELS unit)
 mlf_add_test(test_csv SOURCES test_csv.cpp DEPENDS mlf::core LABELS unit)

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/checkpoint.hpp"
+#include "core/errors.hpp"
 #include "workflows/report.hpp"
 #include "workflows/stage_cache.hpp"
 
@@ -43,6 +45,36 @@ TEST(StageCache, CompleteStageIsFreshUntilItsHashOrFilesChange) {
     EXPECT_FALSE(cache.is_fresh("dpm", "abc"));
     std::ofstream(run / "dpm" / "stage.json") << "{ damaged";
     EXPECT_FALSE(cache.is_fresh("dpm", "abc"));
+    fs::remove_all(run);
+}
+
+// A cache hit trusts the stage's checkpoint only while it verifies: a damaged one is bad input
+// (exit 2) naming the file, not a silent hit and not a silent rerun.
+TEST(StageCache, HitVerifiesTheStagesCheckpoint) {
+    const fs::path run = fresh_dir("cache_checkpoint");
+    mlf::StageCache cache(run);
+    cache.mark_started("dpm", "abc");
+    {
+        mlf::Hdf5File f = mlf::Hdf5File::create(run / "dpm" / "checkpoint.h5");
+        const std::vector<double> x{1.0, 2.0};
+        f.write("/x", std::span<const double>(x), mlf::Shape{2}, "m");
+        mlf::seal_checkpoint(f, "dpm", mlf::checkpoint_version("dpm"));
+    }
+    cache.mark_complete("dpm", "abc", {"checkpoint.h5"}, 1.0);
+    EXPECT_TRUE(cache.is_fresh("dpm", "abc"));
+    {
+        mlf::Hdf5File f = mlf::Hdf5File::open_read_write(run / "dpm" / "checkpoint.h5");
+        const std::vector<double> x{1.0, 2.5};
+        f.remove("/x");
+        f.write("/x", std::span<const double>(x), mlf::Shape{2}, "m");
+    }
+    try {
+        cache.is_fresh("dpm", "abc");
+        ADD_FAILURE() << "a damaged checkpoint counted as a cache hit";
+    } catch (const mlf::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find((run / "dpm" / "checkpoint.h5").string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+    }
     fs::remove_all(run);
 }
 
