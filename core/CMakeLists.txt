@@ -18,6 +18,7 @@ mlf_add_module(core
     run_folder.cpp
     grid/staggered_grid.cpp
     grid/boundary.cpp
+    grid/bubbles.cpp
     grid/pressure_solver.cpp
     hdf5_file.cpp
     xdmf.cpp

@@ -2,6 +2,8 @@
 // the recorder, snapshots and checkpoints on integer gas-step counts (so a resumed run takes the
 // same decisions as an uninterrupted one), and writes the outputs of dpm/dpm_scene.hpp.
 #include <algorithm>
+#include <climits>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -12,6 +14,8 @@
 #include <spdlog/spdlog.h>
 
 #include "closures/drag_law.hpp"
+#include "core/atomic_file.hpp"
+#include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/interrupt.hpp"
@@ -179,6 +183,48 @@ struct Ramp {
     }
 };
 
+// jet_state.h5: the bed at the moment the jets open, on the gas grid (layout: tfm/dpm_initial_state.hpp).
+void write_jet_state(const std::filesystem::path& out, const CfdDem& sim) {
+    const auto& g = sim.gas().grid();
+    GranularTemperature theta(g);
+    theta.sample(sim.dem().particles());
+    const std::size_t n = g.cell_count();
+    std::vector<double> eps_s(n), us(3 * n);
+    for (std::size_t c = 0; c < n; ++c) eps_s[c] = 1.0 - sim.gas().eps[c];
+    for (int a = 0; a < 3; ++a) {
+        const auto u = theta.mean_velocity(a);
+        for (std::size_t c = 0; c < n; ++c) us[3 * c + a] = u[c];
+    }
+    const auto th = theta.ensemble(false);
+    const Shape cells{static_cast<std::size_t>(g.n(2)), static_cast<std::size_t>(g.n(1)), static_cast<std::size_t>(g.n(0))};
+    write_hdf5_atomic(out / "jet_state.h5", [&](Hdf5File& f) {
+        const std::vector<double> box{g.length(0), g.length(1), g.length(2)};
+        const std::vector<double> counts{double(g.n(0)), double(g.n(1)), double(g.n(2))};
+        f.set_attribute("/", "time_s", sim.time());
+        f.set_attribute("/", "box_m", std::span<const double>(box));
+        f.set_attribute("/", "cells", std::span<const double>(counts));
+        f.write("/eps_s", std::span<const double>(eps_s), cells, "1");
+        f.write("/u_s", std::span<const double>(us), Shape{cells[0], cells[1], cells[2], 3}, "m/s");
+        f.write("/theta", std::span<const double>(th), cells, "m^2/s^2");
+    });
+}
+
+// Kinetic energy per particle in units of m g d of the largest species.
+double settling_measure(const DpmScene& s, const CfdDem& sim) {
+    const auto& p = sim.dem().particles();
+    double d = 0.0, rho = 0.0;
+    for (const auto& sp : s.species)
+        if (sp.diameter > d) d = sp.diameter, rho = sp.density;
+    const double mgd = kPi / 6.0 * d * d * d * rho * std::fabs(s.gas.gravity[2]) * d;
+    return p.size() ? kinetic_energy(p) / static_cast<double>(p.size()) / mgd : 0.0;
+}
+
+// The jets of the scene, opened at `time` plus their own start (before: closed).
+void open_jets(const DpmScene& s, CfdDem& sim, double time) {
+    auto& jets = sim.gas().boundaries().face(2, 0).jets;
+    for (std::size_t k = 0; k < jets.size(); ++k) jets[k].start = time + s.jets[k].start;
+}
+
 void save_checkpoint(const std::filesystem::path& out, const CfdDem& sim, const SceneRecorder& rec,
                      const DragCoverage& coverage) {
     write_hdf5_atomic(out / "checkpoint.h5", [&](Hdf5File& f) {
@@ -236,39 +282,70 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
             load_particles(s, sim->dem());
         sim->initialise();
     }
-    const long total = s.gas_steps(), e_series = s.every(s.output_interval), e_avg = s.every(s.average_interval);
+    const long run_steps = s.gas_steps(), e_series = s.every(s.output_interval), e_avg = s.every(s.average_interval);
     const long e_snap = s.every(s.snapshot_interval), e_ckpt = s.every(s.checkpoint_interval);
-    const long avg_start = std::lround(s.average_start / s.gas.dt);
+    const long settle_limit = std::lround(s.settle_max_time / s.gas.dt);
+    // The moment the jets open: the settling moment (found while running), or the earliest jet start.
+    long fixed_opening = -1;
+    if (!s.jet_after_settling)
+        for (const auto& j : s.jets)
+            fixed_opening = std::min(fixed_opening < 0 ? LONG_MAX : fixed_opening, std::lround(j.start / s.gas.dt));
+    auto origin = [&] { return s.jet_after_settling ? rec.jet_opening_step() : 0L; };
+    auto known = [&] { return origin() >= 0; };
+    if (s.jet_after_settling) {
+        if (known()) open_jets(s, *sim, rec.jet_opening_time());
+        else for (auto& j : sim->gas().boundaries().face(2, 0).jets) j.start = std::numeric_limits<double>::infinity();
+    }
     const Ramp ramp(s);
     Snapshots snaps;
     if (e_snap) snaps.open(out, sim->gas().grid(), resumed, sim->time());
     if (!resumed) {
         rec.sample_series(*sim);
         if (e_snap) snaps.write(*sim);
+        if (fixed_opening == 0) rec.set_jet_opening(0, 0.0, settling_measure(s, *sim)), write_jet_state(out, *sim);
     }
     const long first = sim->gas_steps();
-    Progress progress("dpm", static_cast<double>(std::max(total - first, 1L)), "gas steps");
+    Progress progress("dpm", static_cast<double>(run_steps), "gas steps");
     const auto t0 = std::chrono::steady_clock::now();
-    while (sim->gas_steps() < total) {
+    while (!known() || sim->gas_steps() < origin() + run_steps) {
         const long step = sim->gas_steps();
-        check_interrupt_with([&] { return fmt::format("dpm: gas step {} of {}, t = {:.6g} s", step, total, sim->time()); });
+        if (!known() && step >= settle_limit)
+            throw SolverError(fmt::format("dpm: the bed has not settled by t = {:.4g} s (kinetic energy per particle {:.3g} m g d, "
+                                          "settling below {:.3g}): raise [dpm] settle_max_time or settle_energy",
+                                          sim->time(), settling_measure(s, *sim), s.settle_energy));
+        check_interrupt_with([&] { return fmt::format("dpm: gas step {}, t = {:.6g} s", step, sim->time()); });
         if (const long k = ramp.index(step); k >= 0)
             sim->gas().boundaries().face(2, 0).background_velocity = s.ramp_velocities[k];
         sim->step();
         coverage.add_step(sim->coupling().drag_law(), sim->coupling().solid_fraction_at_particles(),
                           sim->coupling().reynolds_at_particles(), sim->coupling().drag_magnitudes(), s.gas.dt);
         const long n = step + 1;
+        if (s.jet_after_settling && !known()) {
+            if (const double e = settling_measure(s, *sim); e < s.settle_energy) {
+                rec.set_jet_opening(n, sim->time(), e);
+                open_jets(s, *sim, sim->time());
+                write_jet_state(out, *sim);
+                spdlog::info("dpm: the bed settled at t = {:.4g} s (kinetic energy per particle {:.3g} m g d < {:.3g}); the "
+                             "jets open now, and end_time, jet start and average_start count from here",
+                             sim->time(), e, s.settle_energy);
+            }
+        } else if (n == fixed_opening) {
+            rec.set_jet_opening(n, sim->time(), settling_measure(s, *sim));
+            write_jet_state(out, *sim);
+        }
+        const long avg_start = known() ? origin() + std::lround(s.average_start / s.gas.dt) : LONG_MAX;
+        const bool last = known() && n == origin() + run_steps;
         rec.after_step(*sim, n > avg_start);
         if (ramp.in_window(step)) rec.ramp_accumulate(*sim);
         if (ramp.closes(step)) rec.ramp_close(s.ramp_velocities[ramp.index(step)]);
-        if (n % e_series == 0 || n == total) rec.sample_series(*sim);
+        if (n % e_series == 0 || last) rec.sample_series(*sim);
         if (n > avg_start && n % e_avg == 0) rec.sample_averages(*sim);
         if (e_snap && (n % e_snap == 0)) snaps.write(*sim);
-        if (e_ckpt && n % e_ckpt == 0 && n < total) {
+        if (e_ckpt && n % e_ckpt == 0 && !last) {
             save_checkpoint(out, *sim, rec, coverage);
             rec.write_tables(out, ramp.size > 0);
         }
-        progress.update(static_cast<double>(n - first));
+        progress.update(known() ? static_cast<double>(n - origin()) : 0.0);
     }
     progress.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -280,7 +357,7 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
     r.wall_seconds = wall;
     r.particle_steps_per_s = static_cast<double>(sim->dem().particles().size()) * sim->substeps() *
                              static_cast<double>(r.gas_steps - first) / std::max(wall, 1e-9);
-    const Bubble& b = rec.last_bubble();
+    const grid::Bubble& b = rec.last_bubble();
     r.bubble_diameter = b.diameter, r.bubble_z = b.z, r.rise_velocity = b.rise_velocity;
     r.mean_pressure_drop = rec.mean_pressure_drop();
     r.phi_min = rec.phi_min(), r.phi_max = rec.phi_max(), r.re_min = rec.re_min(), r.re_max = rec.re_max();
@@ -297,7 +374,14 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
     if (e_ckpt && std::filesystem::exists(out / "checkpoint.h5")) m.add_file(rel("checkpoint.h5"), "dpm checkpoint");
     const nlohmann::json cov = write_drag_coverage(coverage, sim->coupling().drag_law(), out, m, s.drag);
     const PhiReRange est = estimate_phi_re_range(s);
+    nlohmann::json opening = nullptr;
+    if (rec.jet_opening_step() >= 0) {
+        opening = {{"time_s", rec.jet_opening_time()}, {"rule", s.jet_after_settling ? "settled" : "fixed start"},
+                   {"kinetic_energy_per_particle_mgd", rec.jet_opening_energy()}, {"settle_energy_mgd", s.settle_energy}};
+        m.add_file(rel("jet_state.h5"), "dpm bed at the moment the jets open (eps_s, u_s, theta per gas cell)");
+    }
     nlohmann::json derived = {{"particles", sim->dem().particles().size()}, {"gas_steps", r.gas_steps},
+                          {"jet_opening", opening},
                           {"substeps", sim->substeps()}, {"dem_dt_s", sim->dem().dt()},
                           {"t_c_min_s", sim->dem().contacts().min_collision_time()},
                           {"wall_s", r.wall_seconds}, {"particle_steps_per_s", r.particle_steps_per_s},

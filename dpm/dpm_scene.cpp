@@ -71,7 +71,16 @@ void add_dpm_schema(CaseSchema& schema) {
     // than it saves (a 600-particle bed ran 14x slower on 2 threads of a loaded 2-core machine).
     t.key("threads", ValueType::Integer, "DEM threads (0: OpenMP default); resume needs the same count")
         .default_value(std::int64_t{1}).min(0).max(256);
-    t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.5).min(0.0, false).max(1e3);
+    t.key("end_time", ValueType::Real, "simulated time (with jet_after_settling: after the bed settled)").units("s").default_value(0.5).min(0.0, false).max(1e3);
+    t.key("jet_after_settling", ValueType::Boolean,
+          "open the jets only once the bed has settled (kinetic energy per particle below settle_energy); jet start and "
+          "duration, end_time and average_start then count from that moment")
+        .default_value(false);
+    t.key("settle_energy", ValueType::Real,
+          "the bed counts as settled when its kinetic energy per particle falls below this fraction of m g d (largest species)")
+        .default_value(1e-4).min(0.0, false).max(10.0);
+    t.key("settle_max_time", ValueType::Real, "a bed not settled by then stops the run (exit 3)").units("s")
+        .default_value(1.0).min(0.0, false).max(1e3);
 
     TableSpec& sp = t.table_list("species", "particle species (each one lattice-filled from the bottom, mixed)");
     sp.key("name", ValueType::String, "species name").default_value(std::string("glass"));
@@ -151,6 +160,9 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
     s.coupling.porosity_floor = t.real("porosity_floor");
     s.threads = static_cast<int>(t.integer("threads"));
     s.end_time = t.real("end_time");
+    s.jet_after_settling = t.boolean("jet_after_settling");
+    s.settle_energy = t.real("settle_energy");
+    s.settle_max_time = t.real("settle_max_time");
 
     if (t.table_list("species").empty())
         throw InputError(fmt::format("[{}] needs at least one [[{}.species]] table (d, rho, count or bed_height)",

@@ -7,6 +7,9 @@
 // run_dpm_scene writes into `out`:
 //   series.csv      time, inflow, pressure drop, bed height, kinetic energy, largest bubble
 //   bubbles.csv     every bubble of every sample (ε > threshold, face-connected, not the freeboard)
+//   jet_state.h5    the bed at the moment the jets open (the settling moment with jet_after_settling,
+//                   else the earliest jet start): ε_s, u_s and the ensemble θ per gas cell, for a
+//                   TFM that starts from it (tfm/dpm_initial_state.hpp documents the layout)
 //   sweep.csv       ramp only: mean ΔP, bed height and porosity per velocity step
 //   averages.h5/.xmf  time averages on the gas grid: eps_s_mean, u_s_mean, flux_s_mean,
 //                   theta_mean (ensemble) and theta_single_mean (single-particle), both with the
@@ -70,7 +73,15 @@ struct DpmScene {
     std::vector<double> ramp_velocities;
     double ramp_start = 0.0, ramp_hold = 0.1, ramp_average = 0.05;
 
-    double end_time = 0.5;             // s
+    double end_time = 0.5;             // s (with jet_after_settling: after the settling moment)
+    // Same scene, same start: with jet_after_settling the jets stay closed until the bed has settled,
+    // i.e. its kinetic energy per particle Σ½mv²/N falls below settle_energy · m g d (m, d of the
+    // largest species: the energy of lifting it by one diameter); jet start and duration, end_time
+    // and average_start then count from that moment. A bed that has not settled by settle_max_time
+    // is a SolverError (exit 3).
+    bool jet_after_settling = false;
+    double settle_energy = 1e-4;
+    double settle_max_time = 1.0;      // s
     double output_interval = 0.005;    // s between series samples
     double snapshot_interval = 0.0;    // s between HDF5 snapshots (0: none)
     double average_start = 0.0;        // s; time averages from here

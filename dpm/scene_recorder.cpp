@@ -59,9 +59,9 @@ void SceneRecorder::after_step(const CfdDem& sim, bool in_window) {
 
 void SceneRecorder::sample_series(const CfdDem& sim) {
     const double t = sim.time();
-    std::vector<Bubble> now = find_bed_bubbles(grid_, sim.gas().eps, threshold_);
-    if (previous_time_ >= 0.0 && t > previous_time_) match_bubbles(previous_, now, t - previous_time_);
-    last_ = now.empty() ? Bubble{} : now.front();
+    std::vector<grid::Bubble> now = grid::find_bed_bubbles(grid_, sim.gas().eps, threshold_);
+    if (previous_time_ >= 0.0 && t > previous_time_) grid::match_bubbles(previous_, now, t - previous_time_);
+    last_ = now.empty() ? grid::Bubble{} : now.front();
     const auto& p = sim.dem().particles();
     const double row[kSeriesColumns] = {t,
                                         sim.gas().boundaries().face(2, 0).background_velocity,
@@ -76,12 +76,16 @@ void SceneRecorder::sample_series(const CfdDem& sim) {
                                         last_.rise_velocity,
                                         sim.dem().counters().max_overlap_fraction,
                                         static_cast<double>(sim.coupling().floor_hits()),
-                                        static_cast<double>(sim.pressure_iterations())};
+                                        static_cast<double>(sim.pressure_iterations()),
+                                        last_.height,
+                                        last_.width,
+                                        last_.channel_height};
     series_.insert(series_.end(), row, row + kSeriesColumns);
     for (std::size_t k = 0; k < now.size(); ++k) {
         const auto& b = now[k];
         const double br[kBubbleColumns] = {t, static_cast<double>(k), b.diameter, b.x, b.y, b.z,
-                                           static_cast<double>(b.cells), b.rise_velocity};
+                                           static_cast<double>(b.cells), b.rise_velocity, b.width, b.height,
+                                           static_cast<double>(b.channel_cells), b.channel_height};
         bubbles_.insert(bubbles_.end(), br, br + kBubbleColumns);
     }
     previous_ = std::move(now);
@@ -120,10 +124,12 @@ void SceneRecorder::ramp_close(double velocity) {
 void SceneRecorder::write_tables(const std::filesystem::path& out, bool sweep) const {
     write_file_atomic(out / "series.csv",
                       table_text("time_s,inflow_m_s,dp_Pa,bed_weight_Pa,bed_height_m,kinetic_energy_J,bubbles,d_b_m,"
-                                 "x_b_m,z_b_m,rise_velocity_m_s,max_overlap_fraction,floor_hits,pressure_iterations",
+                                 "x_b_m,z_b_m,rise_velocity_m_s,max_overlap_fraction,floor_hits,pressure_iterations,height_b_m,"
+                                 "width_b_m,channel_height_m",
                                  series_, kSeriesColumns, {6, 12, 13}));
-    write_file_atomic(out / "bubbles.csv", table_text("time_s,rank,d_b_m,x_m,y_m,z_m,cells,rise_velocity_m_s",
-                                                      bubbles_, kBubbleColumns, {1, 6}));
+    write_file_atomic(out / "bubbles.csv", table_text("time_s,rank,d_b_m,x_m,y_m,z_m,cells,rise_velocity_m_s,width_m,height_m,"
+                                                                 "channel_cells,channel_height_m",
+                                                      bubbles_, kBubbleColumns, {1, 6, 10}));
     if (sweep)
         write_file_atomic(out / "sweep.csv", table_text("U_m_s,dp_Pa,bed_weight_Pa,bed_height_m,porosity,samples",
                                                         sweep_, kSweepColumns, {5}));
@@ -168,6 +174,7 @@ void SceneRecorder::save(Hdf5File& f) const {
                                          ramp_dp_, ramp_h_, ramp_eps_, static_cast<double>(ramp_n_)};
     f.write("/recorder/scalars", std::span<const double>(scalars), Shape{scalars.size()}, "1");
     theta_.save(f, "/recorder/theta");
+    f.write("/recorder/jet_opening", std::span<const double>(opening_), Shape{3}, "1");
 }
 
 void SceneRecorder::load(const Hdf5File& f) {
@@ -177,7 +184,7 @@ void SceneRecorder::load(const Hdf5File& f) {
     const auto prev = f.read_reals("/recorder/previous_bubbles").values;
     previous_.clear();
     for (std::size_t k = 0; k + 4 < prev.size(); k += 5) {
-        Bubble b;
+        grid::Bubble b;
         b.diameter = prev[k], b.x = prev[k + 1], b.y = prev[k + 2], b.z = prev[k + 3];
         b.cells = static_cast<long>(prev[k + 4]);
         previous_.push_back(b);
@@ -188,10 +195,13 @@ void SceneRecorder::load(const Hdf5File& f) {
     dp_sum_ = s.at(5), dp_count_ = std::lround(s.at(6)), average_samples_ = std::lround(s.at(7));
     ramp_dp_ = s.at(8), ramp_h_ = s.at(9), ramp_eps_ = s.at(10), ramp_n_ = std::lround(s.at(11));
     theta_.load(f, "/recorder/theta");
+    const auto opening = f.read_reals("/recorder/jet_opening").values;
+    for (std::size_t k = 0; k < 3 && k < opening.size(); ++k) opening_[k] = opening[k];
     if (!series_.empty()) {
         const double* r = &series_[series_.size() - kSeriesColumns];
-        last_ = Bubble{};
+        last_ = grid::Bubble{};
         last_.diameter = r[7], last_.x = r[8], last_.z = r[9], last_.rise_velocity = r[10];
+        last_.height = r[14], last_.width = r[15], last_.channel_height = r[16];
         last_.cells = last_.diameter > 0.0 ? 1 : 0;
     }
 }

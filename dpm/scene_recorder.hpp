@@ -3,9 +3,12 @@
 // every sample, the packed-bed sweep, the time averages on the gas grid and the (φ, Re) range the
 // particles visit. Everything it holds is saved in the checkpoint, so a resumed run writes the
 // same files as an uninterrupted one.
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
+#include "core/grid/bubbles.hpp"
 #include "dpm/cfd_dem.hpp"
 #include "dpm/statistics.hpp"
 
@@ -37,8 +40,14 @@ public:
     void save(Hdf5File& f) const;
     void load(const Hdf5File& f);
 
+    // The gas step at which the jets opened (the settling moment, or the earliest jet start; -1:
+    // not yet), with the kinetic energy per particle then.
+    void set_jet_opening(long step, double time, double energy) { opening_ = {double(step), time, energy}; }
+    long jet_opening_step() const { return std::lround(opening_[0]); }
+    double jet_opening_time() const { return opening_[1]; }
+    double jet_opening_energy() const { return opening_[2]; }
     // The largest bed bubble of the last sample (cells = 0 if none).
-    const Bubble& last_bubble() const { return last_; }
+    const grid::Bubble& last_bubble() const { return last_; }
     double mean_pressure_drop() const { return dp_count_ ? dp_sum_ / dp_count_ : 0.0; }
     double phi_min() const { return phi_min_; }
     double phi_max() const { return phi_max_; }
@@ -46,17 +55,17 @@ public:
     double re_max() const { return re_max_; }
     std::size_t sweep_rows() const { return sweep_.size() / kSweepColumns; }
 
-    static constexpr int kSeriesColumns = 14;
-    static constexpr int kBubbleColumns = 8;
+    static constexpr int kSeriesColumns = 17;
+    static constexpr int kBubbleColumns = 12;
     static constexpr int kSweepColumns = 6;
 
 private:
     grid::StaggeredGrid grid_;
     double threshold_;
     std::vector<double> series_, bubbles_, sweep_;  // rows, flat
-    std::vector<Bubble> previous_;
+    std::vector<grid::Bubble> previous_;
     double previous_time_ = -1.0;
-    Bubble last_{};
+    grid::Bubble last_{};
     double phi_min_ = 1.0, phi_max_ = 0.0, re_min_ = 1e300, re_max_ = 0.0;
     double dp_sum_ = 0.0;
     long dp_count_ = 0;
@@ -65,6 +74,7 @@ private:
     long average_samples_ = 0;
     double ramp_dp_ = 0.0, ramp_h_ = 0.0, ramp_eps_ = 0.0;
     long ramp_n_ = 0;
+    std::array<double, 3> opening_{-1.0, -1.0, 0.0};
 };
 
 }  // namespace mlf::dpm

@@ -9,9 +9,7 @@
 // Bin bias: a resolved gradient ∂ū_a/∂x_b across a bin of width Δ_b adds ⅓ Σ_ab (∂ū_a/∂x_b Δ_b)²/12
 // to θ (uniformly filled bin); corrected() subtracts it with the gradient of the cell-mean field
 // (central differences), floored at zero.
-// Bubbles: cells with porosity above `threshold` (default 0.8), face-connected regions, their
-// equivalent diameter (2D grid: √(4A/π) in the x–z plane; 3D: (6V/π)^{1/3}), centroid, and the rise
-// velocity from matching each bubble to the nearest one of the previous detection.
+// Bubbles: core/grid/bubbles.hpp.
 #include <array>
 #include <string>
 #include <vector>
@@ -49,20 +47,5 @@ private:
     std::vector<double> theta_e_sum_, theta_e_count_;  // ensemble θ per sample, summed
     std::vector<double> bias_e_sum_;                   // ensemble bin bias per sample, summed
 };
-
-struct Bubble {
-    double diameter = 0.0;  // equivalent, m
-    double x = 0.0, y = 0.0, z = 0.0;  // centroid, m
-    long cells = 0;
-    double rise_velocity = 0.0;  // m/s, from the previous detection (0 if unmatched)
-    bool freeboard = false;      // the region reaches the top cell row (the space above the bed)
-};
-
-std::vector<Bubble> find_bubbles(const grid::StaggeredGrid& grid, const grid::CellField& eps, double threshold = 0.8);
-// The bubbles inside the bed: find_bubbles without the freeboard regions, largest first.
-std::vector<Bubble> find_bed_bubbles(const grid::StaggeredGrid& grid, const grid::CellField& eps,
-                                     double threshold = 0.8);
-// Sets rise_velocity of each bubble in `now` from the nearest bubble of `before`, dt apart.
-void match_bubbles(const std::vector<Bubble>& before, std::vector<Bubble>& now, double dt);
 
 }  // namespace mlf::dpm

@@ -7,7 +7,7 @@ mlf_add_module(tfm
     tfm_solids.cpp
     tfm_theta.cpp
     cell_system.cpp
-    bubble.cpp
+    dpm_initial_state.cpp
     tfm_scene.cpp
   DEPENDS
     mlf::core mlf::closures)

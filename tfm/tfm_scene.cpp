@@ -9,7 +9,8 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/xdmf.hpp"
-#include "tfm/bubble.hpp"
+#include "core/grid/bubbles.hpp"
+#include "tfm/dpm_initial_state.hpp"
 
 namespace mlf::tfm {
 
@@ -39,6 +40,9 @@ void add_tfm_schema(CaseSchema& schema) {
     t.key("dt_max", ValueType::Real, "largest time step").units("s").default_value(5e-4).min(0.0, false);
     t.key("theta_change", ValueType::Real, "relative change of the granular energy per step that limits the next step (0: no such limit, Courant number and dt_max only)").default_value(0.1).min(0.0);
     t.key("implicit_drag", ValueType::Boolean, "coupled implicit drag (false: explicit)").default_value(true);
+    t.key("initial_state", ValueType::String,
+          "start from a DPM bed at the moment its jet opens: the DPM's jet_state.h5 (\"@dpm\" in a pipeline); TFM time 0 "
+          "is that moment (default: a uniform bed of bed_height and eps_bed)");
     t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.2).min(0.0, false);
     t.key("output_interval", ValueType::Real, "time between samples and field steps").units("s").default_value(0.01).min(0.0, false);
     t.key("fields", ValueType::Boolean, "write fields.h5/.xmf").default_value(true);
@@ -102,6 +106,7 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     sc.bed_height = t.real("bed_height");
     sc.eps_bed = t.real("eps_bed");
     sc.end_time = t.real("end_time");
+    if (t.has("initial_state")) sc.initial_state = t.string("initial_state");
     sc.output_interval = t.real("output_interval");
     sc.write_fields = t.boolean("fields");
     validate(s);
@@ -141,20 +146,42 @@ void write_fields(FieldSeriesWriter& w, const TfmSolver& solver) {
 TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out, Manifest& m) {
     std::filesystem::create_directories(out);
     TfmSolver solver(sc.settings);
-    solver.set_state(initial_bed(sc.settings, sc.bed_height, sc.eps_bed, sc.settings.bc.face(2, 0).background_velocity > 0));
+    nlohmann::json start = {{"kind", "uniform bed"}, {"bed_height_m", sc.bed_height}, {"eps_s", sc.eps_bed}};
+    if (sc.initial_state.empty()) {
+        solver.set_state(initial_bed(sc.settings, sc.bed_height, sc.eps_bed, sc.settings.bc.face(2, 0).background_velocity > 0));
+    } else {
+        DpmStart from = state_from_dpm(sc.settings, sc.initial_state);
+        start = {{"kind", "DPM bed at its jet opening"}, {"file", sc.initial_state}, {"dpm_time_s", from.dpm_time},
+                 {"theta_floor_m2_s2", kDpmThetaFloor}};
+        solver.set_state(std::move(from.state));
+    }
     std::unique_ptr<FieldSeriesWriter> fields;
     if (sc.write_fields) fields = std::make_unique<FieldSeriesWriter>(out, xdmf_grid(sc.settings.grid));
-    std::string series = "time_s,dt_s,steps,rejected,bubbles,d_b_m,x_b_m,z_b_m,z_top_m,width_m,height_m,dp_Pa,solids_mass_kg\n";
+    std::string series =
+        "time_s,dt_s,steps,rejected,bubbles,d_b_m,x_b_m,z_b_m,z_top_m,width_m,height_m,dp_Pa,solids_mass_kg,"
+        "channel_height_m,bed_height_m\n";
     TfmRunResult r;
     const auto& g = sc.settings.grid;
     double prev_z = 0, prev_t = 0;
     auto record = [&] {
-        const auto b = find_bubbles(g, solver.state().eps_s);
-        const Bubble big = b.empty() ? Bubble{} : b.front();
+        const auto& eps_s = solver.state().eps_s;
+        grid::CellField porosity(g, 1.0);
+        double solids = 0.0, moment = 0.0;
+        for (int k = 0; k < g.n(2); ++k)
+            for (int i = 0; i < g.n(0); ++i) {
+                const std::size_t c = g.cell(i, 0, k);
+                porosity[c] = 1.0 - eps_s[c];
+                solids += eps_s[c], moment += eps_s[c] * (g.cell_centre(2, k) - g.origin(2));
+            }
+        const auto b = grid::find_bed_bubbles(g, porosity);
+        const grid::Bubble big = b.empty() ? grid::Bubble{} : b.front();
         const double dp = solver.pressure_drop();
-        series += fmt::format("{:.6g},{:.4g},{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.6g},{:.8g}\n", solver.state().time,
-                              solver.stats().last_dt, solver.stats().steps, solver.stats().rejected, b.size(), big.diameter,
-                              big.x, big.z, big.z_top, big.width, big.height, dp, solver.solids_mass());
+        // Bed height as the DPM defines it (dpm::CfdDem::bed_height): twice the solids' mean height.
+        const double bed_height = solids > 0 ? 2.0 * moment / solids : 0.0;
+        series += fmt::format("{:.6g},{:.4g},{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.6g},{:.8g},{:.5g},{:.5g}\n",
+                              solver.state().time, solver.stats().last_dt, solver.stats().steps, solver.stats().rejected,
+                              b.size(), big.diameter, big.x, big.z, big.z_top, big.width, big.height, dp,
+                              solver.solids_mass(), big.channel_height, bed_height);
         if (big.cells > 0 && prev_z > 0 && solver.state().time > prev_t) r.rise_velocity = (big.z - prev_z) / (solver.state().time - prev_t);
         prev_z = big.cells > 0 ? big.z : 0;
         prev_t = solver.state().time;
@@ -184,7 +211,7 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
                           {"dt_limited_by", limited_by},
                           {"cell_steps_per_s", r.cell_steps_per_s}, {"bubble_diameter_m", r.bubble_diameter},
                           {"bubble_z_m", r.bubble_z}, {"rise_velocity_m_s", r.rise_velocity},
-                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}});
+                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}, {"initial_state", start}});
     m.add_wall_time("tfm", r.wall_seconds);
     return r;
 }

@@ -20,6 +20,7 @@ struct TfmScene {
     double end_time = 0.2;      // s
     double output_interval = 0.01;  // s between recorded samples / field steps
     bool write_fields = true;
+    std::string initial_state;  // a DPM jet_state.h5 (tfm/dpm_initial_state.hpp); empty: the uniform bed
 };
 
 // The [tfm] table of the case schema (called from workflows/case_schema.cpp).

@@ -344,16 +344,22 @@ std::vector<double> TfmSolver::solids_pressure() const {
 
 TfmState initial_bed(const TfmSettings& s, double bed_height, double eps_bed, bool fluidised) {
     const auto& g = s.grid;
-    TfmState st{0.0, grid::CellField(g, 0.0), grid::CellField(g, s.numerics.theta_initial), grid::CellField(g, 0.0),
+    grid::CellField eps_s(g, 0.0);
+    for (int i = 0; i < g.n(0); ++i)
+        for (int k = 0; k < g.n(2); ++k) eps_s[g.cell(i, 0, k)] = g.cell_centre(2, k) < bed_height ? eps_bed : 0.0;
+    return initial_state(s, std::move(eps_s), fluidised);
+}
+
+TfmState initial_state(const TfmSettings& s, grid::CellField eps_s, bool fluidised) {
+    const auto& g = s.grid;
+    TfmState st{0.0, std::move(eps_s), grid::CellField(g, s.numerics.theta_initial), grid::CellField(g, 0.0),
                 grid::FaceField(g, 0.0), grid::FaceField(g, 0.0)};
     const double rg = s.phases.rho_g, rs = s.phases.rho_s, grav = s.phases.gravity;
     const double p_top = s.bc.face(2, 1).kind == grid::BoundaryKind::PressureOutlet ? s.bc.face(2, 1).pressure : 0.0;
     for (int i = 0; i < g.n(0); ++i) {
         double p = p_top;
         for (int k = g.n(2) - 1; k >= 0; --k) {
-            const double z = g.cell_centre(2, k);
-            const double e = z < bed_height ? eps_bed : 0.0;
-            st.eps_s[g.cell(i, 0, k)] = e;
+            const double e = st.eps_s[g.cell(i, 0, k)];
             const double rho_mix = fluidised ? (1 - e) * rg + e * rs : rg;
             p += rho_mix * grav * g.h(2) * (k == g.n(2) - 1 ? 0.5 : 1.0);
             st.p[g.cell(i, 0, k)] = p;

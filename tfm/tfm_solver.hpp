@@ -120,5 +120,7 @@ private:
 // inlet's background superficial velocity, the pressure in hydrostatic balance with the bed weight
 // carried by the gas above U_mf (a fluidised start) or not (fluidised = false: gas hydrostatic).
 TfmState initial_bed(const TfmSettings& s, double bed_height, double eps_bed, bool fluidised);
+// The same start for a given solids fraction field: Θ = theta_initial, velocities as initial_bed.
+TfmState initial_state(const TfmSettings& s, grid::CellField eps_s, bool fluidised);
 
 }  // namespace mlf::tfm

@@ -132,6 +132,7 @@ std::string substitute(const std::string& value, const Case& c, const RunOptions
     if (value == "@lbm") return (o.stage_output("lbm") / output_file(c, "lbm", "table", "drag_table.csv", ".csv")).string();
     if (value == "fitted:@fit") return "fitted:" + (o.stage_output("fit") / output_file(c, "fit", "out", "drag_law.toml")).string();
     if (value == "@fit") return (o.stage_output("fit") / output_file(c, "fit", "out", "drag_law.toml")).string();
+    if (value == "@dpm") return (o.stage_output("dpm") / "jet_state.h5").string();
     if (value == "@ktgf") return (o.stage_output("ktgf") / output_file(c, "ktgf", "out", "closures.toml")).string();
     return value;
 }

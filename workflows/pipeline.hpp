@@ -26,6 +26,7 @@ int pipeline_rank(const std::string& stage);
 //   "@lbm"        the drag table of the [lbm] stage        (its `table` name + ".csv")
 //   "fitted:@fit" the drag law written by the [fit] stage  (its `out`)
 //   "@ktgf"       the KTGF closure file of the [ktgf] stage (its `out`)
+//   "@dpm"        the DPM bed at the moment its jet opens (dpm/jet_state.h5, [tfm] initial_state)
 // They are replaced by real paths in every stage table before the stage runs (and before its
 // cache hash is taken), in a pipeline (run/<stage>/...) and in a flat run (run/...).
 Case resolve_handoffs(const Case& c, const RunOptions& options);

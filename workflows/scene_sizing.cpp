@@ -344,6 +344,26 @@ void tfm_scene_from_dpm(Case& c, Manifest& m) {
                              taken.empty() ? std::string("nothing (every key is set)") : join(taken, ", ")));
 }
 
+// Same scene, same start: the DPM opens its jets once its poured bed has settled, and writes its bed
+// at that moment (dpm/jet_state.h5), from which the TFM starts; both levels then count time from the
+// jet opening (tfm/dpm_initial_state.hpp).
+void same_start(Case& c, Manifest& m) {
+    CaseTable& d = c.root.mutable_tables().at("dpm");
+    CaseTable& t = c.root.mutable_tables().at("tfm");
+    std::vector<std::string> set;
+    if (!given(d, "jet_after_settling")) d.set("jet_after_settling", true), set.push_back("[dpm] jet_after_settling = true");
+    if (d.boolean("jet_after_settling") && !given(t, "initial_state")) {
+        t.set("initial_state", (m.run_dir() / "dpm" / "jet_state.h5").string());
+        set.push_back("[tfm] initial_state = \"@dpm\"");
+    }
+    if (!set.empty())
+        m.add_choice("levels.same_start", join(set, ", "),
+                     "the DPM's jets open once its bed has settled (kinetic energy per particle below [dpm] settle_energy "
+                     "m g d), and the TFM starts from the DPM's bed at that moment (eps_s, u_s, theta mapped onto its grid), "
+                     "so both levels start from the same state and count time from the jet opening (set the keys to "
+                     "override)");
+}
+
 // The granular scenes of the KTGF fit use the DPM's particles and contacts for every [ktgf] key
 // the case does not set, so the fitted closures describe the material the DPM simulated.
 void ktgf_from_dpm(Case& c, Manifest& m) {
@@ -530,9 +550,11 @@ SizedCampaign size_campaign(const ForceDensity& f, const CampaignSizing& rule) {
 void size_scenes(Case& c, Manifest& m) {
     if (!c.root.has_table("workflow")) return;
 #ifdef MLF_HAVE_DPM
+    const bool tfm_from_dpm = c.root.has_table("dpm") && c.root.has_table("tfm") &&
+                              c.root.table("workflow").string("tfm_scene") == "dpm";
+    if (tfm_from_dpm) same_start(c, m);  // before the sizing pass, so it runs the same scene
     if (c.root.has_table("dpm") && c.root.has_table("lbm")) size_lbm_from_dpm(c, m);
-    if (c.root.has_table("dpm") && c.root.has_table("tfm") && c.root.table("workflow").string("tfm_scene") == "dpm")
-        tfm_scene_from_dpm(c, m);
+    if (tfm_from_dpm) tfm_scene_from_dpm(c, m);
     if (c.root.has_table("dpm") && c.root.has_table("ktgf")) ktgf_from_dpm(c, m);
 #endif
 }
