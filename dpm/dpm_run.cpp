@@ -285,6 +285,11 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
     const long run_steps = s.gas_steps(), e_series = s.every(s.output_interval), e_avg = s.every(s.average_interval);
     const long e_snap = s.every(s.snapshot_interval), e_ckpt = s.every(s.checkpoint_interval);
     const long settle_limit = std::lround(s.settle_max_time / s.gas.dt);
+    // Settled: the energy has stayed below the threshold for as long as a free fall over one diameter
+    // takes (an unsupported particle gains m g d in that time, far above the threshold).
+    double d_max = 0.0;
+    for (const auto& sp : s.species) d_max = std::max(d_max, sp.diameter);
+    const long calm_steps = std::max(1L, std::lround(std::sqrt(2.0 * d_max / std::fabs(s.gas.gravity[2])) / s.gas.dt));
     // The moment the jets open: the settling moment (found while running), or the earliest jet start.
     long fixed_opening = -1;
     if (!s.jet_after_settling)
@@ -321,7 +326,10 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
                           sim->coupling().reynolds_at_particles(), sim->coupling().drag_magnitudes(), s.gas.dt);
         const long n = step + 1;
         if (s.jet_after_settling && !known()) {
-            if (const double e = settling_measure(s, *sim); e < s.settle_energy) {
+            const double e = settling_measure(s, *sim);
+            if (e >= s.settle_energy) rec.set_calm_since(-1);
+            else if (rec.calm_since() < 0) rec.set_calm_since(n);
+            if (rec.calm_since() >= 0 && n - rec.calm_since() >= calm_steps) {
                 rec.set_jet_opening(n, sim->time(), e);
                 open_jets(s, *sim, sim->time());
                 write_jet_state(out, *sim);

@@ -78,7 +78,7 @@ void add_dpm_schema(CaseSchema& schema) {
         .default_value(false);
     t.key("settle_energy", ValueType::Real,
           "the bed counts as settled when its kinetic energy per particle falls below this fraction of m g d (largest species)")
-        .default_value(1e-4).min(0.0, false).max(10.0);
+        .default_value(1e-3).min(0.0, false).max(10.0);
     t.key("settle_max_time", ValueType::Real, "a bed not settled by then stops the run (exit 3)").units("s")
         .default_value(1.0).min(0.0, false).max(1e3);
 

@@ -76,11 +76,13 @@ struct DpmScene {
     double end_time = 0.5;             // s (with jet_after_settling: after the settling moment)
     // Same scene, same start: with jet_after_settling the jets stay closed until the bed has settled,
     // i.e. its kinetic energy per particle Σ½mv²/N falls below settle_energy · m g d (m, d of the
-    // largest species: the energy of lifting it by one diameter); jet start and duration, end_time
+    // largest species: the energy of lifting it by one diameter) and has stayed below it for the time
+    // of a free fall over one diameter, √(2d/g) (an unsupported particle would gain m g d meanwhile,
+    // so a lattice at rest before it starts to fall does not count); jet start and duration, end_time
     // and average_start then count from that moment. A bed that has not settled by settle_max_time
     // is a SolverError (exit 3).
     bool jet_after_settling = false;
-    double settle_energy = 1e-4;
+    double settle_energy = 1e-3;   // rms speed ≈ √(2·10⁻³ g d): a few mm/s
     double settle_max_time = 1.0;      // s
     double output_interval = 0.005;    // s between series samples
     double snapshot_interval = 0.0;    // s between HDF5 snapshots (0: none)

@@ -174,7 +174,7 @@ void SceneRecorder::save(Hdf5File& f) const {
                                          ramp_dp_, ramp_h_, ramp_eps_, static_cast<double>(ramp_n_)};
     f.write("/recorder/scalars", std::span<const double>(scalars), Shape{scalars.size()}, "1");
     theta_.save(f, "/recorder/theta");
-    f.write("/recorder/jet_opening", std::span<const double>(opening_), Shape{3}, "1");
+    f.write("/recorder/jet_opening", std::span<const double>(opening_), Shape{opening_.size()}, "1");
 }
 
 void SceneRecorder::load(const Hdf5File& f) {
@@ -196,7 +196,7 @@ void SceneRecorder::load(const Hdf5File& f) {
     ramp_dp_ = s.at(8), ramp_h_ = s.at(9), ramp_eps_ = s.at(10), ramp_n_ = std::lround(s.at(11));
     theta_.load(f, "/recorder/theta");
     const auto opening = f.read_reals("/recorder/jet_opening").values;
-    for (std::size_t k = 0; k < 3 && k < opening.size(); ++k) opening_[k] = opening[k];
+    for (std::size_t k = 0; k < opening_.size() && k < opening.size(); ++k) opening_[k] = opening[k];
     if (!series_.empty()) {
         const double* r = &series_[series_.size() - kSeriesColumns];
         last_ = grid::Bubble{};

@@ -42,7 +42,10 @@ public:
 
     // The gas step at which the jets opened (the settling moment, or the earliest jet start; -1:
     // not yet), with the kinetic energy per particle then.
-    void set_jet_opening(long step, double time, double energy) { opening_ = {double(step), time, energy}; }
+    void set_jet_opening(long step, double time, double energy) { opening_ = {double(step), time, energy, opening_[3]}; }
+    // The gas step since which the kinetic energy has stayed below the settling threshold (-1: it is above).
+    void set_calm_since(long step) { opening_[3] = double(step); }
+    long calm_since() const { return std::lround(opening_[3]); }
     long jet_opening_step() const { return std::lround(opening_[0]); }
     double jet_opening_time() const { return opening_[1]; }
     double jet_opening_energy() const { return opening_[2]; }
@@ -74,7 +77,7 @@ private:
     long average_samples_ = 0;
     double ramp_dp_ = 0.0, ramp_h_ = 0.0, ramp_eps_ = 0.0;
     long ramp_n_ = 0;
-    std::array<double, 3> opening_{-1.0, -1.0, 0.0};
+    std::array<double, 4> opening_{-1.0, -1.0, 0.0, -1.0};
 };
 
 }  // namespace mlf::dpm

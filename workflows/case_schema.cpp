@@ -17,6 +17,9 @@
 #ifdef MLF_HAVE_TFM
 #include "tfm/tfm_scene.hpp"
 #endif
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_TFM)
+#include "workflows/levels.hpp"
+#endif
 
 namespace mlf {
 
@@ -47,6 +50,9 @@ const CaseSchema& case_schema() {
         tfm::add_tfm_schema(s);
 #endif
         add_compare_schema(s);
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_TFM)
+        add_levels_schema(s);
+#endif
         add_workflow_schema(s);
         return s;
     }();

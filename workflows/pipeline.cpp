@@ -18,7 +18,7 @@ namespace mlf {
 
 namespace {
 const std::vector<std::string>& pipeline_order() {
-    static const std::vector<std::string> order{"lbm", "fit", "dpm", "ktgf", "tfm", "compare"};
+    static const std::vector<std::string> order{"lbm", "fit", "dpm", "ktgf", "tfm", "compare", "levels"};
     return order;
 }
 }  // namespace

@@ -100,11 +100,13 @@ void Report::write(const std::filesystem::path& file, const std::filesystem::pat
             while (std::getline(paragraphs, p))
                 if (!p.empty()) html += "<p>" + html_escape(p) + "</p>\n";
         }
-        for (const auto& img : s.images) {
+        for (std::size_t k = 0; k < s.images.size(); ++k) {
+            const auto& img = s.images[k];
             const auto rel = std::filesystem::relative(img, base).string();
-            html += fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption class=file>{0}"
-                                "</figcaption></figure>\n",
-                                html_escape(rel), base64_encode(read_bytes(img)));
+            const std::string caption = k < s.captions.size() && !s.captions[k].empty() ? html_escape(s.captions[k]) + " " : "";
+            html += fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{2}<span class=file>{0}"
+                                "</span></figcaption></figure>\n",
+                                html_escape(rel), base64_encode(read_bytes(img)), caption);
         }
         for (const auto& csv : s.csv_tables) {
             html += "<p class=file>" + html_escape(std::filesystem::relative(csv, base).string()) + "</p>\n";

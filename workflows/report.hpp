@@ -13,6 +13,7 @@ struct ReportSection {
     std::string text;                                  // plain text paragraphs (escaped)
     std::vector<std::filesystem::path> images;         // PNG files, embedded
     std::vector<std::filesystem::path> csv_tables;     // shown as HTML tables (first 40 rows)
+    std::vector<std::string> captions = {};            // per image: what to read from it (may be shorter)
 };
 
 class Report {

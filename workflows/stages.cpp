@@ -15,6 +15,9 @@
 #ifdef MLF_HAVE_FITTING
 #include "fitting/fit_stage.hpp"
 #endif
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_TFM)
+#include "workflows/levels.hpp"
+#endif
 #if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_FITTING)
 #include <filesystem>
 
@@ -136,6 +139,10 @@ std::vector<Stage> register_builtin_stages() {
                               s.fit_law = (o.stage_output("fit") / c.root.table("fit").string("out")).string();
                           run_drag_compare(s, m);
                       }});
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_TFM)
+    stages.push_back({"levels", "the verdict: DPM seeds and TFM grids, the TFM with fitted and standard closures against the DPM",
+                      [](const Case& c, Manifest& m, const RunOptions& o) { run_levels_stage(c, m, o); }});
+#endif
     return stages;
 }
 }  // namespace

@@ -1,4 +1,5 @@
 mlf_add_test(test_tfm_unit SOURCES test_tfm_unit.cpp DEPENDS mlf::tfm LABELS unit)
+mlf_add_test(test_dpm_initial_state SOURCES test_dpm_initial_state.cpp DEPENDS mlf::tfm LABELS unit)
 mlf_add_test(test_tfm_validation SOURCES test_tfm_validation.cpp DEPENDS mlf::tfm LABELS validation TIMEOUT 300)
 mlf_add_cli_test(tfm_check_single_bubble COMMAND check cases/tfm_single_bubble.toml LABELS unit)
 mlf_add_cli_test(tfm_check_kuipers_jet COMMAND check cases/tfm_kuipers_jet.toml LABELS unit)

@@ -8,6 +8,9 @@ mlf_add_test(test_stage_cache_report SOURCES test_stage_cache_report.cpp LABELS 
 mlf_add_test(test_pipeline SOURCES test_pipeline.cpp LABELS unit DEPENDS mlf::workflows)
 add_dependencies(test_pipeline mlf)
 mlf_add_test(test_scene_sizing SOURCES test_scene_sizing.cpp LABELS unit DEPENDS mlf::workflows)
+if(TARGET mlf_dpm AND TARGET mlf_tfm)
+  mlf_add_test(test_levels SOURCES test_levels.cpp LABELS unit DEPENDS mlf::workflows)
+endif()
 if(TARGET mlf_dpm AND TARGET mlf_lbm AND TARGET mlf_tfm AND TARGET mlf_fitting)
   mlf_add_test(test_pipeline_levels SOURCES test_pipeline_levels.cpp LABELS validation DEPENDS mlf::closures mlf::workflows
                TIMEOUT 300)

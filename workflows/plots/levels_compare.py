@@ -137,6 +137,40 @@ def stage_manifest(run_dir, stage):
     return {}
 
 
+def jet_opening(run_dir, dpm_dir=None):
+    """DPM time at which the jets opened (derived.dpm.jet_opening of its manifest), 0 if unknown."""
+    path = os.path.join(dpm_dir or os.path.join(run_dir, "dpm"), "manifest.json")
+    if not os.path.exists(path):
+        return 0.0
+    with open(path) as f:
+        op = json.load(f).get("derived", {}).get("dpm", {}).get("jet_opening")
+    return float(op["time_s"]) if isinstance(op, dict) and op.get("time_s") is not None else 0.0
+
+
+def tfm_opening(run_dir):
+    """TFM time at which the jets opened: 0 when it starts from the DPM's bed, else the DPM's fixed start."""
+    d = stage_manifest(run_dir, "tfm").get("derived", {}).get("tfm", {}).get("initial_state", {})
+    if isinstance(d, dict) and d.get("kind", "").startswith("DPM"):
+        return 0.0
+    return jet_opening(run_dir)
+
+
+def levels_json(run_dir):
+    path = os.path.join(run_dir, "levels", "levels.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)
+    return {}
+
+
+def shifted(series, t0):
+    out = dict(series)
+    t = column(series, "time", "t")
+    if t is not None:
+        out["time_s"] = t - t0
+    return out
+
+
 def nearest_step(steps, t):
     if not steps:
         return None
@@ -149,11 +183,16 @@ def shape_chart(run_dir, levels, out_dir, notes):
     if len(dpm) < 2:
         notes.append("bubble shape: the DPM wrote fewer than two gas snapshots ([dpm.output] snapshot_interval)")
         return
-    times = [dpm[-2][0], dpm[-1][0]]
+    t0, t0_tfm = jet_opening(run_dir), tfm_opening(run_dir)
+    dpm = [(t - t0, d, x, z) for t, d, x, z in dpm if t >= t0 - 1e-9]
+    if len(dpm) < 2:
+        notes.append("bubble shape: fewer than two DPM gas snapshots after the jet opened")
+        return
+    times = [dpm[len(dpm) // 2][0], dpm[-1][0]]
     columns = [("DPM", lambda t: (lambda st: None if st is None else (st[0], st[1].get("eps_g"), st[2], st[3]))(
         nearest_step(dpm, t)))]
     for name in ("TFM fitted closures", "TFM standard closures"):
-        steps = field_steps(levels[name][1])
+        steps = [(t - t0_tfm, d, x, z) for t, d, x, z in field_steps(levels[name][1])]
         if steps:
             columns.append((name, lambda t, steps=steps: (lambda st: None if st is None else (
                 st[0], None if "eps_s" not in st[1] else 1.0 - st[1]["eps_s"], st[2], st[3]))(nearest_step(steps, t))))
@@ -168,9 +207,12 @@ def shape_chart(run_dir, levels, out_dir, notes):
                 a.set_visible(False)
                 continue
             tt, eps, x, z = st
-            im = a.imshow(np.squeeze(eps), origin="lower", extent=(x[0], x[-1], z[0], z[-1]), vmin=0.35, vmax=1.0,
+            eps = np.squeeze(eps)
+            im = a.imshow(eps, origin="lower", extent=(x[0], x[-1], z[0], z[-1]), vmin=0.35, vmax=1.0,
                           cmap="viridis")
-            a.set_title(f"{name}\nt = {tt:.3f} s", fontsize=8)
+            a.contour(np.linspace(x[0], x[-1], eps.shape[1]), np.linspace(z[0], z[-1], eps.shape[0]), eps, levels=[0.8],
+                      colors="w", linewidths=0.8)
+            a.set_title(f"{name}\n{tt:.3f} s after the jet opens", fontsize=8)
             a.set_xlabel("x [m]")
             a.grid(False)
         axes[i][0].set_ylabel("z [m]")
@@ -178,14 +220,55 @@ def shape_chart(run_dir, levels, out_dir, notes):
     if im is not None:
         cax = fig.add_axes([0.85, 0.3, 0.025, 0.4])
         cax.grid(False)
-        fig.colorbar(im, cax=cax, label="gas porosity ε [-]")
-    fig.suptitle("Bubble shape: DPM against TFM at the same times", fontsize=10)
+        fig.colorbar(im, cax=cax, label="gas porosity ε [-] (white: ε = 0.8, the bubble contour)")
+    fig.suptitle("Bubble shape: DPM against TFM at the same times after the jet opens", fontsize=10)
     path = os.path.join(out_dir, "levels_bubble_shape.png")
     tmp = os.path.join(out_dir, ".levels_bubble_shape.tmp.png")
     fig.savefig(tmp)  # no tight_layout: the shared colour bar spans the panels
     plt.close(fig)
     os.replace(tmp, path)
     print(path)
+
+
+def error_grid_chart(lj, out_dir, notes):
+    """Error of every metric against the DPM, per TFM grid and closure set (levels.json)."""
+    metrics = lj.get("metrics", {})
+    sets = [k for k in ("tfm_fitted", "tfm_standard", "tfm") if any(k in m for m in metrics.values())]
+    if not metrics or not sets:
+        notes.append("error against grid and closures: no levels.json (the [levels] stage)")
+        return
+    names = list(metrics)
+    fig, axes = plt.subplots(2, (len(names) + 1) // 2, figsize=(3.0 * ((len(names) + 1) // 2), 6.2), squeeze=False)
+    for a, key in zip(axes.flat, names):
+        m = metrics[key]
+        dpm = m["dpm"]
+        ref = dpm.get("value")
+        diff = key in ("eps_profile_rms", "theta_log_rms")
+        scale = m.get("scale_to_unit", 1.0)
+        for i, k in enumerate(sets):
+            if k not in m:
+                continue
+            cells = [g["nx"] * g["nz"] for g in m[k]["grids"]]
+            vals = [g["value"] for g in m[k]["grids"]]
+            pts = [(c, v) for c, v in zip(cells, vals) if v is not None and ref is not None]
+            if not pts:
+                continue
+            err = [(v - ref) * scale for _, v in pts]
+            a.plot([c for c, _ in pts], err, marker="o", label=k.replace("tfm_", "TFM "), **mlfplot.style_for(i))
+        if dpm.get("spread") is not None:
+            band = dpm["spread"] * scale
+            a.axhspan(-band if not diff else 0, band, color="0.85", zorder=0, label="DPM seed spread")
+        a.axhline(0.0, color="0.4", lw=0.6)
+        a.set_xscale("log")
+        a.set_title(m["label"], fontsize=7)
+        a.set_xlabel("TFM cells", fontsize=7)
+        a.set_ylabel(("" if diff else "TFM − DPM ") + f"[{m['unit']}]", fontsize=7)
+        a.tick_params(labelsize=6)
+    for a in list(axes.flat)[len(names):]:
+        a.set_visible(False)
+    axes.flat[0].legend(fontsize=6)
+    fig.suptitle("Error against the DPM by TFM grid and closure set (grey: the DPM's own seed spread)", fontsize=9)
+    mlfplot.save(fig, os.path.join(out_dir, "levels_error_grid.png"))
 
 
 def main():
@@ -199,6 +282,17 @@ def main():
                                   os.path.join(run_dir, "tfm", "standard", "fields.h5")),
     }
     series = {k: read_series(v[0]) for k, v in levels.items()}
+    t0_dpm, t0_tfm = jet_opening(run_dir), tfm_opening(run_dir)
+    for k in series:
+        if series[k] is not None:
+            series[k] = shifted(series[k], t0_dpm if k == "DPM" else t0_tfm)
+    # the DPM's other seeds (the levels stage)
+    seeds = []
+    lj = levels_json(run_dir)
+    for folder in lj.get("dpm", {}).get("folders", [])[1:]:
+        s_ = read_series(os.path.join(run_dir, folder, "series.csv"))
+        if s_ is not None:
+            seeds.append((folder, shifted(s_, jet_opening(run_dir, os.path.join(run_dir, folder)))))
     for k, s in series.items():
         if s is None:
             notes.append(f"{k}: no time series ({levels[k][0]} missing)")
@@ -209,7 +303,7 @@ def main():
         return
 
     end_time = max(float(column(s, "time", "t")[-1]) for s in series.values())
-    t_avg = 0.5 * end_time
+    t_avg = lj.get("averaging_window_s", [0.5 * end_time])[0]
     summary = []
 
     # 1. bubble diameter against time, every level
@@ -220,10 +314,16 @@ def main():
             notes.append(f"{name}: the series has no bubble diameter column")
             continue
         ax.plot(t, 1e3 * db, label=name, **mlfplot.style_for(i))
+        if name == "DPM":
+            for folder, s_ in seeds:
+                ax.plot(column(s_, "time", "t"), 1e3 * column(s_, "d_b"), color=mlfplot.style_for(i)["color"], lw=0.8,
+                        alpha=0.5, label=f"DPM {os.path.basename(folder).replace('dpm_', '').replace('_', ' ')}")
         summary.append((name, "bubble_diameter_end_m", db[-1]))
         summary.append((name, "bubble_diameter_max_m", float(np.max(db))))
-    ax.set_xlabel("time t [s]")
-    ax.set_ylabel("largest bubble: equivalent diameter [mm]")
+    for tt in lj.get("times_s", []):
+        ax.axvline(tt, color="0.6", ls=":", lw=0.8)
+    ax.set_xlabel("time after the jet opens [s]")
+    ax.set_ylabel("largest bubble: own equivalent diameter [mm]\n(jet channel cut off)")
     ax.set_title("Bubble size: DPM against TFM on the same scene")
     ax.legend()
     mlfplot.save(fig, os.path.join(out_dir, "levels_bubble_diameter.png"))
@@ -238,7 +338,8 @@ def main():
         late = dp[t >= t_avg]
         if late.size:
             summary.append((name, "pressure_drop_mean_Pa", float(np.mean(late))))
-    ax.set_xlabel("time t [s]")
+    ax.axhline(0.0, color="0.5", lw=0.6)
+    ax.set_xlabel("time after the jet opens [s]")
     ax.set_ylabel("pressure drop over the bed [Pa]")
     ax.set_title("Pressure drop: DPM against TFM")
     ax.legend()
@@ -255,23 +356,29 @@ def main():
     for name in ("TFM fitted closures", "TFM standard closures"):
         steps = field_steps(levels[name][1])
         if steps:
+            steps = [(t - t0_tfm, d, x, z) for t, d, x, z in steps]
             maps[name] = (time_average(steps, "eps_s", t_avg), time_average(steps, "theta", t_avg), grid_of(steps))
     if maps:
         fig, axes = plt.subplots(2, len(maps), figsize=(3.2 * len(maps) + 1.0, 7.5), squeeze=False)
-        eps_max = max(float(np.nanmax(m[0])) for m in maps.values() if m[0] is not None)
-        theta_vals = [m[1] for m in maps.values() if m[1] is not None]
-        theta_max = max(float(np.nanmax(v)) for v in theta_vals) if theta_vals else 1.0
         for j, (name, (eps, theta, (x, z))) in enumerate(maps.items()):
-            for row, (val, label, vmax, cmap) in enumerate(
-                    ((eps, "solids fraction ε_s [-]", eps_max, "viridis_r"),
-                     (theta, "granular temperature Θ [m²/s²]", theta_max, "magma"))):
+            for row, (val, label, cmap) in enumerate(
+                    ((eps, "solids fraction ε_s [-]", "viridis_r"),
+                     (theta, "log10 granular temperature Θ [m²/s²]", "magma"))):
                 a = axes[row][j]
                 if val is None:
                     a.set_visible(False)
                     continue
                 val = np.squeeze(val)
+                shown = val
+                if row == 1:  # Θ spans decades: log scale, over the cells that hold solids
+                    with np.errstate(divide="ignore", invalid="ignore"):
+                        shown = np.where((np.squeeze(eps) > 0.05) & (val > 0), np.log10(val), np.nan)
+                finite = shown[np.isfinite(shown)]
+                vmin, vmax = (float(np.min(finite)), float(np.max(finite))) if finite.size else (0.0, 1.0)
+                if vmax <= vmin:
+                    vmax = vmin + 1e-12 + 1e-6 * abs(vmin)
                 extent = None if x is None else (x[0], x[-1], z[0], z[-1])
-                im = a.imshow(val, origin="lower", extent=extent, aspect="equal", vmin=0.0, vmax=vmax, cmap=cmap)
+                im = a.imshow(shown, origin="lower", extent=extent, aspect="equal", vmin=vmin, vmax=vmax, cmap=cmap)
                 a.set_title(f"{name}\n{label.split(' [')[0]}", fontsize=8)
                 a.set_xlabel("x [m]")
                 a.set_ylabel("z [m]")
@@ -281,11 +388,14 @@ def main():
                     summary.append((name, "eps_s_time_mean_max", float(np.nanmax(val))))
                 else:
                     summary.append((name, "theta_time_mean_m2_s2", float(np.nanmean(val))))
-        fig.suptitle(f"Time-averaged fields (DPM: its averaging window; TFM: t ≥ {t_avg:.3g} s)", fontsize=9)
+        fig.suptitle(f"Time-averaged fields from {t_avg:.3g} s after the jet opens (DPM: ensemble θ_e)\n"
+                     "each panel on its own colour scale", fontsize=9)
         mlfplot.save(fig, os.path.join(out_dir, "levels_time_averaged_maps.png"))
 
     # 3b. bubble shape: porosity of the DPM snapshots against the TFM fields at the same times
     shape_chart(run_dir, levels, out_dir, notes)
+    # 3c. the verdict's metrics against grid and closure set
+    error_grid_chart(lj, out_dir, notes)
 
     # 4. speed against accuracy across the levels: wall time against the deviation of the
     #    bubble diameter from the DPM's (the level below the TFM) and of the mean pressure drop
