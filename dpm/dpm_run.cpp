@@ -309,6 +309,9 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
         if (e_snap) snaps.write(*sim);
         if (fixed_opening == 0) rec.set_jet_opening(0, 0.0, settling_measure(s, *sim)), write_jet_state(out, *sim);
     }
+    if (s.jet_after_settling && !known())
+        spdlog::info("dpm: the jets stay closed until the bed has settled (kinetic energy per particle below {:.3g} m g d for "
+                     "{:.3g} s; at most until t = {:.3g} s)", s.settle_energy, calm_steps * s.gas.dt, s.settle_max_time);
     const long first = sim->gas_steps();
     Progress progress("dpm", static_cast<double>(run_steps), "gas steps");
     const auto t0 = std::chrono::steady_clock::now();

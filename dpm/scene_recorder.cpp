@@ -59,7 +59,8 @@ void SceneRecorder::after_step(const CfdDem& sim, bool in_window) {
 
 void SceneRecorder::sample_series(const CfdDem& sim) {
     const double t = sim.time();
-    std::vector<grid::Bubble> now = grid::find_bed_bubbles(grid_, sim.gas().eps, threshold_);
+    const std::vector<grid::Bubble> regions = grid::find_bubbles(grid_, sim.gas().eps, threshold_);
+    std::vector<grid::Bubble> now = grid::bed_bubbles(regions);
     if (previous_time_ >= 0.0 && t > previous_time_) grid::match_bubbles(previous_, now, t - previous_time_);
     last_ = now.empty() ? grid::Bubble{} : now.front();
     const auto& p = sim.dem().particles();
@@ -79,7 +80,7 @@ void SceneRecorder::sample_series(const CfdDem& sim) {
                                         static_cast<double>(sim.pressure_iterations()),
                                         last_.height,
                                         last_.width,
-                                        last_.channel_height};
+                                        grid::tallest_channel(regions)};
     series_.insert(series_.end(), row, row + kSeriesColumns);
     for (std::size_t k = 0; k < now.size(); ++k) {
         const auto& b = now[k];
@@ -201,7 +202,7 @@ void SceneRecorder::load(const Hdf5File& f) {
         const double* r = &series_[series_.size() - kSeriesColumns];
         last_ = grid::Bubble{};
         last_.diameter = r[7], last_.x = r[8], last_.z = r[9], last_.rise_velocity = r[10];
-        last_.height = r[14], last_.width = r[15], last_.channel_height = r[16];
+        last_.height = r[14], last_.width = r[15];
         last_.cells = last_.diameter > 0.0 ? 1 : 0;
     }
 }

@@ -173,7 +173,8 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
                 porosity[c] = 1.0 - eps_s[c];
                 solids += eps_s[c], moment += eps_s[c] * (g.cell_centre(2, k) - g.origin(2));
             }
-        const auto b = grid::find_bed_bubbles(g, porosity);
+        const auto regions = grid::find_bubbles(g, porosity);
+        const auto b = grid::bed_bubbles(regions);
         const grid::Bubble big = b.empty() ? grid::Bubble{} : b.front();
         const double dp = solver.pressure_drop();
         // Bed height as the DPM defines it (dpm::CfdDem::bed_height): twice the solids' mean height.
@@ -181,7 +182,7 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
         series += fmt::format("{:.6g},{:.4g},{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.6g},{:.8g},{:.5g},{:.5g}\n",
                               solver.state().time, solver.stats().last_dt, solver.stats().steps, solver.stats().rejected,
                               b.size(), big.diameter, big.x, big.z, big.z_top, big.width, big.height, dp,
-                              solver.solids_mass(), big.channel_height, bed_height);
+                              solver.solids_mass(), grid::tallest_channel(regions), bed_height);
         if (big.cells > 0 && prev_z > 0 && solver.state().time > prev_t) r.rise_velocity = (big.z - prev_z) / (solver.state().time - prev_t);
         prev_z = big.cells > 0 ? big.z : 0;
         prev_t = solver.state().time;

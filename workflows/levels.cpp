@@ -22,6 +22,7 @@
 #include "core/strings.hpp"
 #include "dpm/dpm_scene.hpp"
 #include "tfm/tfm_scene.hpp"
+#include "workflows/stage_cache.hpp"
 
 namespace mlf {
 
@@ -35,6 +36,10 @@ void add_levels_schema(CaseSchema& schema) {
         .default_value(std::int64_t{3})
         .min(1)
         .max(3);
+    t.key("times", ValueType::RealList, "times after the jet opens at which the bubble diameters are compared (two; "
+          "clipped to the scene's end)")
+        .units("s")
+        .default_value(std::vector<double>{0.1, 0.2});
     t.key("threads", ValueType::Integer, "extra runs at a time").default_value(std::int64_t{2}).min(1).max(64);
 }
 
@@ -241,6 +246,21 @@ void run_jobs(const std::vector<std::function<void()>>& jobs, int threads) {
     if (failure) std::rethrow_exception(failure);
 }
 
+// A run of the ensemble is reused on --resume when its folder holds the stamp of the same inputs.
+bool reusable(const std::filesystem::path& dir, const std::string& hash, bool resume) {
+    return resume && read_json(dir / "levels_run.json").value("hash", std::string()) == hash &&
+           std::filesystem::exists(dir / "series.csv");
+}
+void stamp(const std::filesystem::path& dir, const std::string& hash) {
+    write_file_atomic(dir / "levels_run.json", nlohmann::json{{"hash", hash}}.dump() + "\n");
+}
+
+// A CSV cell: no commas inside (core/csv has no quoting).
+std::string cell(std::string text) {
+    std::replace(text.begin(), text.end(), ',', ';');
+    return text;
+}
+
 struct Level {
     std::string key, label;
     std::vector<std::filesystem::path> dirs;  // DPM: seeds; TFM: coarse, medium, fine (or one)
@@ -284,15 +304,18 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
     for (int k = 1; k < seeds; ++k) {
         const auto dir = out / fmt::format("dpm_seed_{}", scene.seed + k);
         dpm.dirs.push_back(dir);
-        jobs.push_back([&dt, dir, k] {
-            CaseTable t = dt;
-            t.set("seed", static_cast<std::int64_t>(t.integer("seed") + k));
+        CaseTable t = dt;
+        t.set("seed", static_cast<std::int64_t>(t.integer("seed") + k));
+        const std::string hash = hash_json({{"dpm", to_json(t)}, {"version", program_version()}});
+        if (reusable(dir, hash, o.resume)) continue;
+        jobs.push_back([t, dir, hash] {
             dpm::DpmScene s = dpm::dpm_scene_from_case(t);
             s.snapshot_interval = 0, s.checkpoint_interval = 0, s.threads = 1;
             std::filesystem::remove_all(dir);
             Manifest mm(dir, fmt::format("levels: DPM seed {}", s.seed));
             dpm::run_dpm_scene(s, dir, mm, false);
             mm.save();
+            stamp(dir, hash);
         });
     }
     const int nx = static_cast<int>(tt.integer("nx")), nz = static_cast<int>(tt.integer("nz"));
@@ -315,15 +338,18 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
             }
             const auto dir = out / fmt::format("{}_{}x{}", key, grid_list[g][0], grid_list[g][1]);
             l.dirs.push_back(dir);
-            jobs.push_back([&tt, dir, fitted, cells = grid_list[g]] {
-                CaseTable t = tt;
-                if (!fitted) t.mutable_values().erase("closures");
-                t.set("nx", static_cast<std::int64_t>(cells[0]));
-                t.set("nz", static_cast<std::int64_t>(cells[1]));
+            CaseTable t = tt;
+            if (!fitted) t.mutable_values().erase("closures");
+            t.set("nx", static_cast<std::int64_t>(grid_list[g][0]));
+            t.set("nz", static_cast<std::int64_t>(grid_list[g][1]));
+            const std::string hash = hash_json({{"tfm", to_json(t)}, {"version", program_version()}});
+            if (reusable(dir, hash, o.resume)) continue;
+            jobs.push_back([t, dir, hash, fitted, cells = grid_list[g]] {
                 std::filesystem::remove_all(dir);
                 Manifest mm(dir, fmt::format("levels: TFM {} on {} x {}", fitted ? "fitted" : "standard", cells[0], cells[1]));
                 tfm::run_tfm_scene(tfm::tfm_scene_from_case(t), dir, mm);
                 mm.save();
+                stamp(dir, hash);
             });
         }
         tfms.push_back(std::move(l));
@@ -350,12 +376,17 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
     const double shift = scene.jet_after_settling ? 0.0 : openings.front();
     const double tfm_t0 = (tt.has("initial_state") || scene.jet_after_settling) ? 0.0 : openings.front();
     const double t_end = scene.end_time - shift;
-    const bool full_times = t_end >= 0.2 - 1e-9;
-    const double t1 = full_times ? 0.1 : 0.5 * t_end, t2 = full_times ? 0.2 : t_end;
+    const auto asked = lt.reals("times");
+    if (asked.size() != 2 || !(asked[0] > 0) || !(asked[1] > asked[0]))
+        throw InputError(fmt::format("{}:{}: [levels] times needs two increasing positive times (s after the jet opens)",
+                                     c.file.string(), lt.line("times")));
+    const bool full_times = t_end >= asked[1] - 1e-9;
+    const double t2 = std::min(asked[1], t_end), t1 = full_times ? asked[0] : std::min(asked[0], 0.5 * t2);
     const double win_a = std::max(0.0, scene.average_start - shift), win_b = t_end;
-    const std::string times_rule = full_times ? "0.1 s and 0.2 s after the jet opens"
-                                              : fmt::format("the scene ends {:.3g} s after the jet opens, so t_end/2 and "
-                                                            "t_end ({:.3g} s and {:.3g} s)", t_end, t1, t2);
+    const std::string times_rule =
+        full_times ? fmt::format("{:.3g} s and {:.3g} s after the jet opens ([levels] times)", t1, t2)
+                   : fmt::format("the scene ends {:.3g} s after the jet opens, so {:.3g} s and {:.3g} s instead of the "
+                                 "[levels] times {:.3g} s and {:.3g} s", t_end, t1, t2, asked[0], asked[1]);
     Map dpm_eps_mean, dpm_theta_mean;
     std::vector<Map> seed_eps, seed_theta;
     for (std::size_t s = 0; s < dpm.dirs.size(); ++s) {
@@ -409,7 +440,7 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
 
     nlohmann::json metrics = nlohmann::json::object();
     std::string table = "quantity,unit,DPM,";
-    for (const auto& l : tfms) table += l.label + "," + l.label + " - DPM,";
+    for (const auto& l : tfms) table += cell(l.label) + "," + cell(l.label) + " - DPM,";
     table += "closer\n";
     int fitted_closer = 0, standard_closer = 0, unresolved = 0;
     std::vector<std::string> verdict_lines;
@@ -437,7 +468,7 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
         mj["dpm"] = {{"value", number(mean)}, {"spread", number(spread)}, {"seeds", seeds_json},
                      {"spread_is", is_difference(spec.key) ? "RMS of each seed about the seed mean, averaged over the seeds"
                                                            : "sample standard deviation over the seeds"}};
-        std::string row = fmt::format("{},{},{} ± {},", spec.label, spec.unit, fmt_value(mean, spec.scale), fmt_value(spread, spec.scale));
+        std::string row = fmt::format("{},{},{} ± {},", cell(spec.label), spec.unit, fmt_value(mean, spec.scale), fmt_value(spread, spec.scale));
         std::vector<double> errors, uncertainties;
         for (const auto& l : tfms) {
             std::vector<double> gv;
@@ -503,9 +534,11 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
         const auto& d2 = metrics["bubble_diameter_t2"];
         if (d2["dpm"]["value"].is_number() && d2["tfm_fitted"]["value"].is_number()) {
             const double rel = d2["tfm_fitted"]["relative_to_dpm"].is_number() ? d2["tfm_fitted"]["relative_to_dpm"].get<double>() : kNaN;
-            verdict += fmt::format(" Bubble diameter at {:.3g} s: TFM fitted {} against the DPM's {} ({:+.0f} %; goal: within 15 %).",
-                                   t2, fmt_value(d2["tfm_fitted"]["value"].get<double>(), 1e3) + " mm",
-                                   fmt_value(d2["dpm"]["value"].get<double>(), 1e3) + " mm", 100 * rel);
+            verdict += fmt::format(" Bubble diameter at {:.3g} s: TFM fitted {} against the DPM's {}{}.", t2,
+                                   fmt_value(d2["tfm_fitted"]["value"].get<double>(), 1e3) + " mm",
+                                   fmt_value(d2["dpm"]["value"].get<double>(), 1e3) + " mm",
+                                   std::isfinite(rel) ? fmt::format(" ({:+.0f} %; the goal at seed scale: within 15 %)", 100 * rel)
+                                                      : std::string(" (no bubble in the bed then at one of the levels)"));
         }
     }
     nlohmann::json grids_json = nlohmann::json::array();
@@ -519,7 +552,9 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
                         {"metrics", metrics},
                         {"verdict", {{"fitted_closer", fitted_closer}, {"standard_closer", standard_closer},
                                      {"unresolved", unresolved}, {"text", verdict}, {"per_metric", verdict_lines}}}};
-    for (const auto& d : dpm.dirs) j["dpm"]["folders"].push_back(std::filesystem::relative(d, m.run_dir()).string());
+    // Folders relative to the run folder (the stage writes into its staging folder, which becomes levels/).
+    for (std::size_t k = 0; k < dpm.dirs.size(); ++k)
+        j["dpm"]["folders"].push_back(k == 0 ? std::string("dpm") : "levels/" + dpm.dirs[k].filename().string());
     write_file_atomic(out / "levels.json", j.dump(1) + "\n");
     write_file_atomic(out / "levels_table.csv", table);
     m.add_file(std::filesystem::relative(out / "levels.json", m.run_dir()).string(), "the verdict: every level metric with its uncertainty");

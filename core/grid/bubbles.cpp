@@ -89,8 +89,19 @@ std::vector<Bubble> find_bubbles(const StaggeredGrid& g, const CellField& eps, d
 }
 
 std::vector<Bubble> find_bed_bubbles(const StaggeredGrid& g, const CellField& eps, double threshold) {
+    return bed_bubbles(find_bubbles(g, eps, threshold));
+}
+
+double tallest_channel(const std::vector<Bubble>& regions) {
+    double h = 0.0;
+    for (const auto& b : regions)
+        if (!b.freeboard) h = std::max(h, b.channel_height);
+    return h;
+}
+
+std::vector<Bubble> bed_bubbles(const std::vector<Bubble>& regions) {
     std::vector<Bubble> bed;
-    for (const auto& b : find_bubbles(g, eps, threshold))
+    for (const auto& b : regions)
         if (!b.freeboard && b.cells > 0) bed.push_back(b);
     std::stable_sort(bed.begin(), bed.end(), [](const Bubble& a, const Bubble& b) { return a.cells > b.cells; });
     return bed;

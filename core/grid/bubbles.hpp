@@ -43,6 +43,9 @@ struct Bubble {
 std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& porosity, double threshold = 0.8);
 // The bubbles inside the bed: no freeboard and no channel-only region, largest first.
 std::vector<Bubble> find_bed_bubbles(const StaggeredGrid& grid, const CellField& porosity, double threshold = 0.8);
+std::vector<Bubble> bed_bubbles(const std::vector<Bubble>& regions);
+// The tallest jet channel of the regions (with or without a bubble on it, not the freeboard), m.
+double tallest_channel(const std::vector<Bubble>& regions);
 // Sets rise_velocity of each bubble in `now` from the nearest bubble of `before`, dt apart.
 void match_bubbles(const std::vector<Bubble>& before, std::vector<Bubble>& now, double dt);
 

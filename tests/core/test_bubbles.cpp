@@ -63,6 +63,7 @@ TEST(Bubbles, ChannelAloneIsNoBubbleAndTheFreeboardIsNone) {
     auto all = find_bubbles(g, eps);
     ASSERT_EQ(all.size(), 2u);
     EXPECT_TRUE(find_bed_bubbles(g, eps).empty());
+    EXPECT_NEAR(tallest_channel(all), 0.015, 1e-12);
     for (const auto& b : all)
         if (!b.freeboard) {
             EXPECT_EQ(b.cells, 0);

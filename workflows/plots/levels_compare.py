@@ -20,6 +20,7 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 import numpy as np
 
@@ -260,7 +261,7 @@ def error_grid_chart(lj, out_dir, notes):
             a.axhspan(-band if not diff else 0, band, color="0.85", zorder=0, label="DPM seed spread")
         a.axhline(0.0, color="0.4", lw=0.6)
         a.set_xscale("log")
-        a.set_title(m["label"], fontsize=7)
+        a.set_title(textwrap.fill(m["label"], 38), fontsize=7)
         a.set_xlabel("TFM cells", fontsize=7)
         a.set_ylabel(("" if diff else "TFM − DPM ") + f"[{m['unit']}]", fontsize=7)
         a.tick_params(labelsize=6)
@@ -322,6 +323,7 @@ def main():
         summary.append((name, "bubble_diameter_max_m", float(np.max(db))))
     for tt in lj.get("times_s", []):
         ax.axvline(tt, color="0.6", ls=":", lw=0.8)
+    ax.set_xlim(left=-0.01)
     ax.set_xlabel("time after the jet opens [s]")
     ax.set_ylabel("largest bubble: own equivalent diameter [mm]\n(jet channel cut off)")
     ax.set_title("Bubble size: DPM against TFM on the same scene")
@@ -339,6 +341,7 @@ def main():
         if late.size:
             summary.append((name, "pressure_drop_mean_Pa", float(np.mean(late))))
     ax.axhline(0.0, color="0.5", lw=0.6)
+    ax.set_xlim(left=-0.01)
     ax.set_xlabel("time after the jet opens [s]")
     ax.set_ylabel("pressure drop over the bed [Pa]")
     ax.set_title("Pressure drop: DPM against TFM")
