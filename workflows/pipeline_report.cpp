@@ -150,7 +150,8 @@ const nlohmann::json& at_path(const nlohmann::json& j, std::initializer_list<con
 }
 
 std::string num(const nlohmann::json& v, double scale = 1.0, const char* f = "{:.3g}") {
-    return v.is_number() ? fmt::format(fmt::runtime(f), v.get<double>() * scale) : std::string("n/a");
+    return v.is_number() && std::isfinite(v.get<double>()) ? fmt::format(fmt::runtime(f), v.get<double>() * scale)
+                                                           : std::string("n/a");
 }
 
 // Smallest value of a column of a series.csv (NaN when absent).
@@ -161,6 +162,18 @@ double column_min(const std::filesystem::path& csv, const std::string& column) {
         if (!t.has_column(column)) return std::numeric_limits<double>::quiet_NaN();
         const auto v = t.numbers(column, csv.string());
         return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::min_element(v.begin(), v.end());
+    } catch (const std::exception&) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+}
+
+double column_max(const std::filesystem::path& csv, const std::string& column) {
+    if (!std::filesystem::exists(csv)) return std::numeric_limits<double>::quiet_NaN();
+    try {
+        const CsvTable t = read_csv(csv);
+        if (!t.has_column(column)) return std::numeric_limits<double>::quiet_NaN();
+        const auto v = t.numbers(column, csv.string());
+        return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(v.begin(), v.end());
     } catch (const std::exception&) {
         return std::numeric_limits<double>::quiet_NaN();
     }
@@ -224,9 +237,10 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
                  : std::string("DPM drag coverage: no drag acted in the run.\n");
     }
     if (ran("dpm"))
-        t += fmt::format("DPM: bubble {} mm at the end, mean pressure drop {} Pa against a bed weight of {} Pa per area, "
+        t += fmt::format("DPM: largest bubble {} mm (its own equivalent diameter, over the run), mean pressure drop {} Pa against a bed weight of {} Pa per area, "
                          "{} particle steps/s.\n",
-                         num(at_path(dpm, {"derived", "dpm", "bubble_diameter_m"}), 1e3), num(at_path(dpm, {"derived", "dpm", "mean_pressure_drop_Pa"}), 1.0, "{:.0f}"),
+                         num(column_max(manifest.run_dir() / "dpm" / "series.csv", "d_b_m"), 1e3),
+                         num(at_path(dpm, {"derived", "dpm", "mean_pressure_drop_Pa"}), 1.0, "{:.0f}"),
                          num(at_path(dpm, {"derived", "dpm", "bed_weight_per_area_Pa"}), 1.0, "{:.0f}"),
                          num(at_path(dpm, {"derived", "dpm", "particle_steps_per_s"})));
     if (ran("ktgf"))
@@ -240,9 +254,11 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
         for (const char* key : {"tfm", "tfm_standard"}) {
             const auto& r = at_path(tfm, {"derived", key});
             if (!r.is_object()) continue;
-            t += fmt::format("TFM{}: bubble {} mm at the end, {} steps (smallest dt {} s), {} s wall.\n",
+            const auto series = manifest.run_dir() / "tfm" / (std::string(key) == "tfm" ? "" : "standard") / "series.csv";
+            t += fmt::format("TFM{}: largest bubble {} mm, lowest pressure drop {} Pa, {} steps (smallest dt {} s), {} s wall.\n",
                              std::string(key) == "tfm" ? (c.root.table("tfm").has("closures") ? " (fitted closures)" : "") : " (standard closures)",
-                             num(r.value("bubble_diameter_m", nlohmann::json()), 1e3), num(r.value("steps", nlohmann::json()), 1.0, "{:.0f}"),
+                             num(column_max(series, "d_b_m"), 1e3), num(column_min(series, "dp_Pa"), 1.0, "{:.0f}"),
+                             num(r.value("steps", nlohmann::json()), 1.0, "{:.0f}"),
                              num(r.value("dt_min_s", nlohmann::json())), num(r.value("wall_s", nlohmann::json())));
         }
     }
@@ -252,6 +268,7 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
         auto lj = nlohmann::json::parse(slurp(levels_json), nullptr, false);
         if (lj.is_object()) {
             t += "Verdict: " + lj["verdict"].value("text", std::string()) + "\n";
+            for (const auto& line : lj["verdict"].value("per_metric", nlohmann::json::array())) t += "- " + line.get<std::string>() + "\n";
             t += fmt::format("The table: every metric at both levels (time from the jet opening; {}; averaging window {} to {} s). "
                              "DPM: mean ± spread over seeds {}; TFM: value on the DPM's grid ± its grid uncertainty (Richardson "
                              "over the grids {}).\n",
@@ -290,8 +307,11 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
     for (const auto& [name, file] : std::vector<std::pair<std::string, std::filesystem::path>>{
              {"TFM", tfm_dir / "series.csv"}, {"TFM (standard)", tfm_dir / "standard" / "series.csv"},
              {"DPM", manifest.run_dir() / "dpm" / "series.csv"}}) {
+        // below zero by more than 1 % of the bed weight (a poured DPM bed starts at -0.5 Pa of gas head noise)
         const double lo = column_min(file, "dp_Pa");
-        if (std::isfinite(lo) && lo < 0)
+        const double weight = at_path(dpm, {"derived", "dpm", "bed_weight_per_area_Pa"}).is_number()
+                                  ? at_path(dpm, {"derived", "dpm", "bed_weight_per_area_Pa"}).get<double>() : 0.0;
+        if (std::isfinite(lo) && lo < -0.01 * weight)
             anomalies.push_back(fmt::format("{}: the pressure drop falls to {:.0f} Pa, non-physical ({})", name, lo,
                                             std::filesystem::relative(file, manifest.run_dir()).string()));
     }
@@ -332,6 +352,7 @@ void write_pipeline_report(const Case& c, const std::vector<StageOutcome>& outco
         ReportSection section = stage_section(o, manifest.run_dir() / o.stage);
         if (o.stage == "levels") {
             section.title = "Levels compared (stage levels)";
+            section.images.clear(), section.captions.clear(), section.csv_tables.clear();  // drawn afresh below
             add_level_charts(manifest, section);
             levels_added = true;
         }

@@ -189,7 +189,8 @@ def shape_chart(run_dir, levels, out_dir, notes):
     if len(dpm) < 2:
         notes.append("bubble shape: fewer than two DPM gas snapshots after the jet opened")
         return
-    times = [dpm[len(dpm) // 2][0], dpm[-1][0]]
+    wanted = levels_json(run_dir).get("times_s") or [dpm[len(dpm) // 2][0], dpm[-1][0]]
+    times = sorted({nearest_step(dpm, t)[0] for t in wanted})
     columns = [("DPM", lambda t: (lambda st: None if st is None else (st[0], st[1].get("eps_g"), st[2], st[3]))(
         nearest_step(dpm, t)))]
     for name in ("TFM fitted closures", "TFM standard closures"):
