@@ -321,8 +321,11 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
     const int nx = static_cast<int>(tt.integer("nx")), nz = static_cast<int>(tt.integer("nz"));
     std::vector<std::array<int, 2>> grid_list{{nx, nz}};
     std::size_t dpm_grid_run = 0;
+    int ratio = 2;
     if (grids == 3) {
+        // The DPM's grid in the middle where its counts divide (by 2, else by 3); else it is the coarsest.
         if (nx % 2 == 0 && nz % 2 == 0) grid_list = {{nx / 2, nz / 2}, {nx, nz}, {2 * nx, 2 * nz}}, dpm_grid_run = 1;
+        else if (nx % 3 == 0 && nz % 3 == 0) ratio = 3, grid_list = {{nx / 3, nz / 3}, {nx, nz}, {3 * nx, 3 * nz}}, dpm_grid_run = 1;
         else grid_list = {{nx, nz}, {2 * nx, 2 * nz}, {4 * nx, 4 * nz}};
     }
     std::vector<Level> tfms;
@@ -482,7 +485,7 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
             nlohmann::json rj = nullptr;
             std::string status = "one grid";
             if (gv.size() == 3 && std::all_of(gv.begin(), gv.end(), [](double x) { return std::isfinite(x); })) {
-                const Richardson rr = richardson(gv[0], gv[1], gv[2], 2.0);
+                const Richardson rr = richardson(gv[0], gv[1], gv[2], ratio);
                 status = rr.status;
                 if (rr.converged) u = std::fabs(rr.extrapolated - value);
                 else u = *std::max_element(gv.begin(), gv.end()) - *std::min_element(gv.begin(), gv.end());
@@ -548,7 +551,7 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
     nlohmann::json j = {{"times_s", {t1, t2}}, {"times_rule", times_rule}, {"time_origin", "the jet opening at each level"},
                         {"averaging_window_s", {win_a, win_b}},
                         {"dpm", {{"seeds", seeds_json}, {"jet_opening_s", openings}, {"folders", nlohmann::json::array()}}},
-                        {"tfm_grids", grids_json}, {"tfm_grid_ratio", 2.0}, {"tfm_dpm_grid", {nx, nz}},
+                        {"tfm_grids", grids_json}, {"tfm_grid_ratio", ratio}, {"tfm_dpm_grid", {nx, nz}},
                         {"metrics", metrics},
                         {"verdict", {{"fitted_closer", fitted_closer}, {"standard_closer", standard_closer},
                                      {"unresolved", unresolved}, {"text", verdict}, {"per_metric", verdict_lines}}}};

@@ -4,8 +4,9 @@
 //
 // Ensemble: the DPM scene again with seeds seed+1 … seed+seeds−1 (levels/dpm_seed_N/, no snapshots
 // or checkpoints), and each TFM (fitted, standard) on two more grids (levels/tfm_<set>_<nx>x<nz>/):
-// half and double the cell counts of the DPM's grid when both are even, else double and four times
-// (ratio r = 2, nested with the DPM grid so the TFM can start from its bed). Runs go `threads` at a
+// half and double the cell counts of the DPM's grid when both are even (ratio r = 2), else a third and
+// three times when both divide by 3 (r = 3), else double and four times (r = 2) — nested with the DPM
+// grid, so the TFM can start from its bed. Runs go `threads` at a
 // time (each DPM run on one DEM thread).
 //
 // Metrics, every level with time counted from the jet opening (derived.dpm.jet_opening; the TFM's

@@ -315,6 +315,19 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
             anomalies.push_back(fmt::format("{}: the pressure drop falls to {:.0f} Pa, non-physical ({})", name, lo,
                                             std::filesystem::relative(file, manifest.run_dir()).string()));
     }
+    // Closures used outside the solids fractions they were fitted over (the KTGF scenes' fractions).
+    if (ran("ktgf") && ran("tfm") && c.root.table("tfm").has("closures")) {
+        double phi_fit = 0;
+        for (const char* key : {"shear_fractions", "cooling_fractions"})
+            for (const auto& x : at_path(ktgf, {"case", key}))
+                if (x.is_number()) phi_fit = std::max(phi_fit, x.get<double>());
+        const double phi_bed = c.root.table("tfm").has("eps_bed") ? c.root.table("tfm").real("eps_bed") : 0.0;
+        if (phi_fit > 0 && phi_bed > phi_fit + 1e-9)
+            anomalies.push_back(fmt::format("the KTGF closures were fitted over solids fractions up to {:.2g} ([ktgf] shear_fractions, "
+                                            "cooling_fractions); the TFM's bed is at {:.2g}, so the fitted prefactors are used "
+                                            "outside their range in the dense bed",
+                                            phi_fit, phi_bed));
+    }
     if (anomalies.empty()) t += "Anomalies: none found (extrapolation, fitted = standard, negative pressure drop, closures outside their range).\n";
     for (const auto& a : anomalies) t += "Anomaly: " + a + "\n";
     return section;
