@@ -53,7 +53,8 @@ struct Richardson {
 };
 Richardson richardson(double f_coarse, double f_medium, double f_fine, double ratio);
 
-// The DPM's granular temperature on its own grid for the comparison: today the time-averaged
+// The DPM's granular temperature on its own grid for the comparison (plots/levels_compare.py
+// DPM_THETA_FIELD names the same field for the charts): today the time-averaged
 // ensemble θ_e of averages.h5 (bin bias removed). The one place that reads it.
 std::vector<double> dpm_theta_map(const std::filesystem::path& dpm_dir);
 

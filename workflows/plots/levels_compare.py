@@ -33,6 +33,9 @@ except ImportError:  # python3-h5py is in setup.sh; without it the maps are skip
     h5py = None
 
 G = 9.81
+# The DPM's granular temperature compared with the TFM's Θ: the field of averages.h5 that
+# workflows/levels.cpp dpm_theta_map() reads too (the ensemble θ_e, bin bias removed). Switch both together.
+DPM_THETA_FIELD = "theta_mean"
 
 
 read_series = mlfplot.read_csv_columns
@@ -353,7 +356,7 @@ def main():
     maps = {}
     dpm_steps = field_steps(levels["DPM"][1])
     if dpm_steps:
-        maps["DPM"] = (time_average(dpm_steps, "eps_s_mean", -1.0), time_average(dpm_steps, "theta_mean", -1.0),
+        maps["DPM"] = (time_average(dpm_steps, "eps_s_mean", -1.0), time_average(dpm_steps, DPM_THETA_FIELD, -1.0),
                        grid_of(dpm_steps))
     elif "DPM" in series:
         notes.append("DPM: no averages.h5 (time-averaged fields) to map")
