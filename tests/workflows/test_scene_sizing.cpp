@@ -90,3 +90,39 @@ TEST(SceneSizing, WidensWhenTheGoalIsMissed) {
     rule.coverage_goal = 0.9;
     EXPECT_EQ(mlf::size_campaign(f, rule).re_quantile, 0.98);
 }
+
+#if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_TFM)
+#include <filesystem>
+
+#include "core/manifest.hpp"
+#include "workflows/case_schema.hpp"
+
+// Same scene, same start: the pipeline makes the DPM open its jets after settling and starts the
+// TFM from the DPM's bed, unless the case sets either key; the TFM's end time is the DPM's.
+TEST(SceneSizing, BothLevelsStartFromTheSettledBed) {
+    const std::string text = R"(
+[workflow]
+[dpm]
+box = [0.04, 0.01, 0.12]
+cells = [4, 1, 12]
+end_time = 0.2
+[[dpm.species]]
+d = 2.5e-3
+bed_height = 0.03
+[tfm]
+)";
+    const auto dir = std::filesystem::temp_directory_path() / "mlf_same_start";
+    mlf::Manifest m(dir);
+    mlf::Case c = mlf::parse_case(text, "same_start.toml", mlf::case_schema());
+    mlf::size_scenes(c, m);
+    EXPECT_TRUE(c.root.table("dpm").boolean("jet_after_settling"));
+    EXPECT_EQ(c.root.table("tfm").string("initial_state"), (dir / "dpm" / "jet_state.h5").string());
+    EXPECT_DOUBLE_EQ(c.root.table("tfm").real("end_time"), 0.2);
+    // A case that keeps the fixed start gets no DPM start for its TFM.
+    mlf::Case own = mlf::parse_case(std::string(text).replace(text.find("end_time"), 0, "jet_after_settling = false\n"),
+                                    "own.toml", mlf::case_schema());
+    mlf::size_scenes(own, m);
+    EXPECT_FALSE(own.root.table("dpm").boolean("jet_after_settling"));
+    EXPECT_FALSE(own.root.table("tfm").has("initial_state"));
+}
+#endif
