@@ -12,6 +12,7 @@ snapshots, fields.h5 (gas porosity) and particles.h5 (positions). Writes into DP
                           the drag law was built on (a fitted law's table points and hull, or a
                           named law's validity box) and the covered fraction in the title
 """
+import json
 import os
 import sys
 
@@ -36,6 +37,16 @@ def xz(values):
     return a.mean(axis=1) if a.ndim >= 3 else a
 
 
+def jet_opening(out):
+    """The DPM time at which the jets opened (derived.dpm.jet_opening of the stage manifest), or None."""
+    path = os.path.join(out, "manifest.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        op = json.load(f).get("derived", {}).get("dpm", {}).get("jet_opening")
+    return float(op["time_s"]) if isinstance(op, dict) and op.get("time_s") is not None else None
+
+
 def series_chart(out, s):
     t = s["time_s"]
     fig, axes = plt.subplots(3, 1, figsize=(7.0, 7.5), sharex=True)
@@ -45,10 +56,17 @@ def series_chart(out, s):
     axes[0].legend()
     axes[1].plot(t, 1e3 * s["bed_height_m"])
     axes[1].set_ylabel("bed height [mm]\n(2 × mean particle height)")
-    axes[2].plot(t, 1e3 * s["d_b_m"], label="largest bubble (ε > threshold)")
-    axes[2].set_ylabel("bubble diameter [mm]")
+    axes[2].plot(t, 1e3 * s["d_b_m"], label="largest bubble: its own equivalent diameter (ε > threshold)")
+    if "channel_height_m" in s:
+        axes[2].plot(t, 1e3 * s["channel_height_m"], ":", label="jet channel height (cut off below the bubble)")
+    axes[2].set_ylabel("bubble diameter,\nchannel height [mm]")
     axes[2].set_xlabel("time t [s]")
-    axes[2].legend()
+    opening = jet_opening(out)
+    if opening is not None:
+        for a in axes:
+            a.axvline(opening, color="0.5", ls="--", lw=0.8)
+        axes[0].text(opening, axes[0].get_ylim()[1], " jet opens", va="top", fontsize=7, color="0.3")
+    axes[2].legend(fontsize=7)
     axes[0].set_title("DPM scene: time series")
     mlfplot.save(fig, os.path.join(out, "plots", "dpm_series.png"))
 
