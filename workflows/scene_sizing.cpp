@@ -565,6 +565,10 @@ void check_scene_inputs(const Case& c) {
         throw InputError(fmt::format("{}: [lbm] needs phi (the solid fractions of the campaign), or a [dpm] table in a "
                                      "[workflow] case from whose scene the pipeline derives them",
                                      c.file.string()));
+    if (c.root.has_table("levels") && !(c.root.has_table("dpm") && c.root.has_table("tfm")))
+        throw InputError(fmt::format("{}: [levels] compares the DPM with the TFM on the same scene and needs both a [dpm] "
+                                     "and a [tfm] table",
+                                     c.file.string()));
 #ifdef MLF_HAVE_DPM
     // The [ktgf] cross-key checks (the shear scenes' domain) before any stage runs.
     if (c.root.has_table("ktgf")) {
