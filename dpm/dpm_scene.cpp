@@ -70,7 +70,16 @@ const TableBinding<DpmScene>& dpm_binding() {
         // One thread by default: below ~10⁴ particles the fork/join of every DEM sub-step costs more
         // than it saves (a 600-particle bed ran 14x slower on 2 threads of a loaded 2-core machine).
         t.key("threads", &DpmScene::threads, "DEM threads (0: OpenMP default); resume needs the same count").min(0).max(256);
-        t.key("end_time", &DpmScene::end_time, "simulated time").units("s").min(0.0, false).max(1e3);
+        t.key("end_time", &DpmScene::end_time, "simulated time (with jet_after_settling: after the bed settled)")
+            .units("s").min(0.0, false).max(1e3);
+        t.key("jet_after_settling", &DpmScene::jet_after_settling,
+              "open the jets only once the bed has settled (kinetic energy per particle below settle_energy); jet start and "
+              "duration, end_time and average_start then count from that moment");
+        t.key("settle_energy", &DpmScene::settle_energy,
+              "the bed counts as settled when its kinetic energy per particle falls below this fraction of m g d (largest species)")
+            .min(0.0, false).max(10.0);
+        t.key("settle_max_time", &DpmScene::settle_max_time, "a bed not settled by then stops the run (exit 3)").units("s")
+            .min(0.0, false).max(1e3);
 
         auto& sp = t.table_list("species", &DpmScene::species, "particle species (each one lattice-filled from the bottom, mixed)");
         sp.key("name", &DpmSpecies::name, "species name");
