@@ -1,4 +1,4 @@
-foreach(module closures lbm dpm tfm fitting)
+foreach(module closures lbm dpm tfm fitting ktgf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -9,6 +9,7 @@
 
 #include "closures/ktgf/algebraic_theta.hpp"
 #include "closures/ktgf/dissipation_lun.hpp"
+#include "closures/ktgf/effective_restitution.hpp"
 #include "closures/ktgf/shear_viscosity_gidaspow.hpp"
 #include "closures/ktgf/g0_carnahan_starling.hpp"
 #include "core/constants.hpp"
@@ -282,6 +283,10 @@ BlockStats block_average(const std::vector<double>& x, int blocks) {
     return b;
 }
 
+double cooling_restitution(const GranularMaterial& m) {
+    return std::max(0.05, ktgf::effective_restitution_chialvo_sundaresan(m.e_n, m.friction));
+}
+
 CoolingResult run_cooling(const GranularMaterial& m, const CoolingSettings& s) {
     if (!(s.theta0 > 0.0) || !(s.duration > 0.0) || s.samples < 4)
         throw InputError("cooling scene: theta0 and duration must be positive and samples >= 4");
@@ -297,14 +302,47 @@ CoolingResult run_cooling(const GranularMaterial& m, const CoolingSettings& s) {
                          static_cast<long>(1000.0 * chunk * std::max(1.0, s.warmup_collisions)));
     dem.set_contacts(granular_table(m));
     Particles& p = dem.particles();
-    const double scale = std::sqrt(s.theta0 / peculiar_theta(dem));
-    for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] *= scale, p.vy[i] *= scale, p.vz[i] *= scale;
-
+    auto rescale = [&](double scale) {
+        for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] *= scale, p.vy[i] *= scale, p.vz[i] *= scale;
+    };
+    // Frictional or rolling-resistant grains: before the curve starts, the translation is held at
+    // Θ₀ (v rescaled after each collision per particle, ω left alone) until the spin has come into
+    // the balance of a gas whose fluctuations are fed through the translation only, as in shear:
+    // the spin takes energy from the translation and loses it in sliding contacts. The curve then
+    // starts from that balance, not from a spin at zero.
+    // The loss of Θ over each chunk of the second half of that phase measures the effective e of
+    // the balance: Θ̇ = −2Θ/τ(Θ) (Haff), 1 − e² = −Θ̇/(2Θ τ⁻¹(Θ, e = 0)) at the chunk's mean Θ.
     CoolingResult r;
+    rescale(std::sqrt(s.theta0 / peculiar_theta(dem)));
+    if ((m.friction > 0.0 || m.rolling_friction > 0.0) && s.rotation_warmup_collisions > 0.0) {
+        const long per_collision = static_cast<long>(0.5 * n);
+        const long max_steps = static_cast<long>(1000.0 * chunk);
+        std::vector<double> e_chunks, rot;
+        const int chunks = static_cast<int>(std::ceil(s.rotation_warmup_collisions));
+        for (int k = 0; k < chunks; ++k) {
+            const double t_start = dem.time();
+            run_until_collisions(dem, dem.measurements().collisions + per_collision, chunk, max_steps);
+            const double th = peculiar_theta(dem), mid = 0.5 * (th + s.theta0);
+            if (2 * k >= chunks) {
+                const double loss = (s.theta0 - th) / (dem.time() - t_start);
+                const double one_minus_e2 = loss / (2.0 * mid * haff_inverse_time(s.solid_fraction, m.diameter, mid, 0.0));
+                e_chunks.push_back(std::sqrt(std::max(0.0, 1.0 - one_minus_e2)));
+                rot.push_back(rotational_theta(dem) / th);
+            }
+            rescale(std::sqrt(s.theta0 / th));
+        }
+        if (e_chunks.size() >= 2) {
+            const BlockStats b = block_average(e_chunks, static_cast<int>(std::min<std::size_t>(5, e_chunks.size())));
+            r.driven_restitution = b.mean;
+            r.driven_restitution_se = b.sigma;
+            r.driven_rotation_ratio = block_average(rot, 2).mean;
+        }
+    }
+
     r.solid_fraction = s.solid_fraction;
     r.box = dem.domain().length(0);
     r.particles = s.particles;
-    const double t_end = s.duration / haff_inverse_time(s.solid_fraction, m.diameter, s.theta0, m.e_n);
+    const double t_end = s.duration / haff_inverse_time(s.solid_fraction, m.diameter, s.theta0, cooling_restitution(m));
     const long per = std::max(1L, static_cast<long>(std::ceil(t_end / dt / s.samples)));
     const double t0 = dem.time();
     r.t.push_back(0.0);

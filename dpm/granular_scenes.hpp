@@ -5,7 +5,9 @@
 // of the material — frictional, rolling-resistant or Hertzian as the DPM it describes:
 //
 //   homogeneous cooling: a periodic box at solids fraction φ, Maxwellian velocities (seeded),
-//     thermalised elastically, then cooling: Θ(t) = ⅓⟨c·c⟩, the collision frequency per particle
+//     thermalised elastically (frictional grains: then with friction, translation held at Θ₀,
+//     until the spin is in balance, CoolingSettings::rotation_warmup_collisions), then cooling:
+//     Θ(t) = ⅓⟨c·c⟩, the collision frequency per particle
 //     ω = 2 ΔN_coll/(N Δt) and the dissipation rate Γ = ΔE_diss/(V Δt). Haff's law
 //     Θ = Θ₀/(1+t/τ)², τ⁻¹ = (1−e²) ω_E(Θ₀)/6, ω_E = 4√π n g₀ d² √Θ = 24 φ g₀ √(Θ/π)/d.
 //   simple shear: Lees–Edwards boundaries at shear rate γ̇ (flow x, gradient z), steady state:
@@ -76,13 +78,22 @@ struct BlockStats {
 };
 BlockStats block_average(const std::vector<double>& series, int blocks);
 
+// Restitution whose Haff time measures a cooling scene's duration: the input e for smooth grains,
+// the Chialvo–Sundaresan e_eff (closures/ktgf/effective_restitution.hpp) for frictional ones, so
+// that a frictional curve spans the same decay of Θ as a smooth one. Only the time window
+// depends on it, not the fitted e.
+double cooling_restitution(const GranularMaterial& m);
+
 struct CoolingSettings {
     double solid_fraction = 0.1;
     int particles = 1000;
     double theta0 = 0.01;           // m²/s² at the start of cooling
-    double duration = 1.0;          // in Haff times τ of the input e
+    double duration = 1.0;          // in Haff times τ of cooling_restitution(m)
     int samples = 60;
     double warmup_collisions = 4;   // elastic thermalisation, collisions per particle
+    // Frictional grains: collisions per particle with the translation held at Θ₀ that bring the
+    // rotational temperature into balance before t = 0.
+    double rotation_warmup_collisions = 20;
     std::uint64_t seed = 1;
 };
 
@@ -93,6 +104,9 @@ struct CoolingResult {
     std::vector<double> omega, gamma, theta_mid;  // per interval: ω [1/s], Γ [W/m³], mean Θ
     long collisions = 0, steps = 0;
     double max_overlap = 0;
+    // Frictional grains: effective e of the balance before cooling (translation held at Θ₀, spin
+    // in balance with it), with its standard error, and Θ_rot/Θ of that balance; 0 for smooth ones.
+    double driven_restitution = 0, driven_restitution_se = 0, driven_rotation_ratio = 0;
 };
 CoolingResult run_cooling(const GranularMaterial& m, const CoolingSettings& s);
 

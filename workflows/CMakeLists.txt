@@ -2,6 +2,7 @@ mlf_add_module(workflows
   SOURCES
     case_schema.cpp
     drag_compare.cpp
+    ktgf_friction_sweep.cpp
     pipeline.cpp
     pipeline_report.cpp
     plotting.cpp

@@ -20,3 +20,6 @@ mlf_add_test(test_run_folder SOURCES test_run_folder.cpp LABELS unit DEPENDS mlf
 target_compile_definitions(test_run_folder PRIVATE
   MLF_WRITE_FAILURE_PRELOAD="$<TARGET_FILE:mlf_write_failure_preload>")
 add_dependencies(test_run_folder mlf mlf_write_failure_preload)
+# Effective restitution of frictional spheres against Chialvo & Sundaresan (2013)
+# (docs/validation/ktgf.md); the full μ sweep is docs/validation/ktgf_friction_sweep.csv.
+mlf_add_test(test_ktgf_friction SOURCES test_ktgf_friction.cpp LABELS validation DEPENDS mlf::workflows TIMEOUT 120)
