@@ -118,6 +118,30 @@ void load_particles(const DpmScene& s, DemSystem& dem) {
                                          s.initial_state, count[k], s.species[k].name, s.species[k].count));
 }
 
+// What the DPM's granular temperature fields are and the window of their time average, so that a
+// comparison with the TFM (whose Θ is the same quantity) can use the same window.
+nlohmann::json theta_e_manifest(const DpmScene& s, bool snapshots, bool averages) {
+    nlohmann::json j = {{"definition", "ensemble granular temperature theta_e = sum m |v - u_cell|^2 / (3 sum m) per "
+                                       "gas cell at one instant, u_cell the mass-weighted mean particle velocity of the "
+                                       "cell (translational, per degree of freedom, no bin-bias correction; NaN where "
+                                       "the cell holds no particle) = the TFM's Theta"},
+                        {"units", "m^2/s^2"}};
+    if (snapshots) j["snapshots"] = {{"file", "fields.h5"}, {"dataset", "theta_e"}, {"interval_s", s.snapshot_interval}};
+    if (averages)
+        j["time_average"] = {{"file", "averages.h5"},
+                             {"dataset", "theta_e_mean"},
+                             {"window_s", {s.average_start, s.end_time}},
+                             {"sample_interval_s", s.average_interval},
+                             {"average", "mean over the samples of the window in which the cell holds particles"},
+                             {"variants", {{"theta_mean", "theta_e_mean less the bin-bias of the resolved mean-velocity "
+                                                          "gradient (docs/physics/dpm.md)"},
+                                           {"theta_single_mean", "single-particle: fluctuations about the time-mean cell "
+                                                                 "velocity (includes the bubbles' motion), bias-corrected"},
+                                           {"theta_mean_raw", "= theta_e_mean"},
+                                           {"theta_single_mean_raw", "theta_single_mean without the bias correction"}}}};
+    return j;
+}
+
 RectilinearGrid snapshot_grid(const grid::StaggeredGrid& g) {
     RectilinearGrid r;
     for (int i = 0; i <= g.n(0); ++i) r.x_nodes.push_back(g.face_position(0, i));
@@ -156,7 +180,8 @@ struct Snapshots {
                     for (int a : g.active_axes()) ug[3 * g.cell(i, j, k) + a] = grid::cell_average(g, sim.gas().u, a, i, j, k);
         fields->write_step(sim.time(), CellFields{{"eps_g", {sim.gas().eps.data, 1, "1"}},
                                                   {"p", {sim.gas().p.data, 1, "Pa"}},
-                                                  {"u_g", {ug, 3, "m/s"}}});
+                                                  {"u_g", {ug, 3, "m/s"}},
+                                                  {"theta_e", {ensemble_theta(g, p), 1, "m^2/s^2"}}});
     }
 };
 
@@ -312,6 +337,7 @@ DpmRunResult run_dpm_scene(const DpmScene& s, const std::filesystem::path& out, 
                                          {"re_max", est.re_max}, {"u_mf_m_s", est.u_mf}, {"u_terminal_m_s", est.u_terminal}}},
                           {"resumed", resumed}};
     derived.update(cov);
+    derived["theta_e"] = theta_e_manifest(s, e_snap > 0, averages);
     m.set_derived("dpm", derived);
     m.add_wall_time("dpm", r.wall_seconds);
     m.save();

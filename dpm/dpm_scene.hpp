@@ -9,10 +9,12 @@
 //   bubbles.csv     every bubble of every sample (ε > threshold, face-connected, not the freeboard)
 //   sweep.csv       ramp only: mean ΔP, bed height and porosity per velocity step
 //   averages.h5/.xmf  time averages on the gas grid: eps_s_mean, u_s_mean, flux_s_mean,
+//                   theta_e_mean (the TFM's Θ: ensemble, per DOF, no bias correction),
 //                   theta_mean (ensemble) and theta_single_mean (single-particle), both with the
 //                   bin bias of the resolved velocity gradient removed (docs/physics/dpm.md §4), and the
 //                   uncorrected *_raw fields
-//   particles.h5/.xmf, fields.h5/.xmf  snapshots (positions, velocities, species; ε, p, u_g)
+//   particles.h5/.xmf, fields.h5/.xmf  snapshots (positions, velocities, species; ε, p, u_g and
+//                   the instantaneous θ_e "theta_e", dpm/statistics.hpp ensemble_theta)
 //   checkpoint.h5   the complete state every checkpoint_interval, written atomically; with
 //                   resume = true a run continues from it to the same answer as an uninterrupted
 //                   run (same thread count: the force sums are then bitwise identical)

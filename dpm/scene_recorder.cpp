@@ -145,6 +145,7 @@ bool SceneRecorder::write_averages(const std::filesystem::path& out) const {
     w.write_step(0.0, CellFields{{"eps_s_mean", {eps_s, 1, "1"}},
                                  {"u_s_mean", {us, 3, "m/s"}},
                                  {"flux_s_mean", {flux, 3, "kg/(m^2 s)"}},
+                                 {"theta_e_mean", {te_raw, 1, "m^2/s^2"}},
                                  {"theta_mean", {te, 1, "m^2/s^2"}},
                                  {"theta_single_mean", {ts, 1, "m^2/s^2"}},
                                  {"theta_mean_raw", {te_raw, 1, "m^2/s^2"}},

@@ -47,28 +47,60 @@ double GranularTemperature::bias(const std::vector<double> (&mean)[3], std::size
     return b / 3.0;
 }
 
-void GranularTemperature::sample(const Particles& p) {
-    const std::size_t n = grid_.cell_count();
-    std::vector<double> m(n, 0.0), mom[3], mv2(n, 0.0);
-    for (auto& v : mom) v.assign(n, 0.0);
+namespace {
+// Mass, momentum and Σ m|v|² of the particles in each cell (binned by centre).
+struct CellMoments {
+    std::vector<double> m, mom[3], mv2;
+};
+
+CellMoments cell_moments(const grid::StaggeredGrid& g, const Particles& p) {
+    const std::size_t n = g.cell_count();
+    CellMoments s;
+    s.m.assign(n, 0.0), s.mv2.assign(n, 0.0);
+    for (auto& v : s.mom) v.assign(n, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const long c = cell_of(grid_, p.x[i], p.y[i], p.z[i]);
+        const long c = cell_of(g, p.x[i], p.y[i], p.z[i]);
         const double mi = 1.0 / p.inv_mass[i];
-        m[c] += mi;
-        mom[0][c] += mi * p.vx[i], mom[1][c] += mi * p.vy[i], mom[2][c] += mi * p.vz[i];
-        mv2[c] += mi * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+        s.m[c] += mi;
+        s.mom[0][c] += mi * p.vx[i], s.mom[1][c] += mi * p.vy[i], s.mom[2][c] += mi * p.vz[i];
+        s.mv2[c] += mi * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
     }
-    std::vector<double> mean[3];
+    return s;
+}
+
+// θ_e of cell c from its moments and mean velocity ū (requires m > 0).
+double cell_theta(const CellMoments& s, const std::vector<double> (&mean)[3], std::size_t c) {
+    const double u2 = mean[0][c] * mean[0][c] + mean[1][c] * mean[1][c] + mean[2][c] * mean[2][c];
+    return std::max(0.0, (s.mv2[c] / s.m[c] - u2) / 3.0);
+}
+
+void cell_means(const CellMoments& s, std::vector<double> (&mean)[3]) {
     for (int a = 0; a < 3; ++a) {
-        mean[a].assign(n, 0.0);
-        for (std::size_t c = 0; c < n; ++c) mean[a][c] = m[c] > 0 ? mom[a][c] / m[c] : 0.0;
+        mean[a].assign(s.m.size(), 0.0);
+        for (std::size_t c = 0; c < s.m.size(); ++c) mean[a][c] = s.m[c] > 0 ? s.mom[a][c] / s.m[c] : 0.0;
     }
-    for (std::size_t c = 0; c < n; ++c) {
-        mass_[c] += m[c], mv2_[c] += mv2[c];
-        for (int a = 0; a < 3; ++a) mom_[a][c] += mom[a][c];
-        if (m[c] <= 0) continue;
-        const double u2 = mean[0][c] * mean[0][c] + mean[1][c] * mean[1][c] + mean[2][c] * mean[2][c];
-        theta_e_sum_[c] += std::max(0.0, (mv2[c] / m[c] - u2) / 3.0);
+}
+}  // namespace
+
+std::vector<double> ensemble_theta(const grid::StaggeredGrid& g, const Particles& p) {
+    const CellMoments s = cell_moments(g, p);
+    std::vector<double> mean[3];
+    cell_means(s, mean);
+    std::vector<double> t(s.m.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t c = 0; c < t.size(); ++c)
+        if (s.m[c] > 0) t[c] = cell_theta(s, mean, c);
+    return t;
+}
+
+void GranularTemperature::sample(const Particles& p) {
+    const CellMoments s = cell_moments(grid_, p);
+    std::vector<double> mean[3];
+    cell_means(s, mean);
+    for (std::size_t c = 0; c < s.m.size(); ++c) {
+        mass_[c] += s.m[c], mv2_[c] += s.mv2[c];
+        for (int a = 0; a < 3; ++a) mom_[a][c] += s.mom[a][c];
+        if (s.m[c] <= 0) continue;
+        theta_e_sum_[c] += cell_theta(s, mean, c);
         bias_e_sum_[c] += bias(mean, c);
         theta_e_count_[c] += 1.0;
     }

@@ -25,6 +25,12 @@ class Hdf5File;
 
 namespace mlf::dpm {
 
+// The ensemble granular temperature of one instant on `grid`, the Θ of the two-fluid model:
+// θ_e = Σ m|v − ū|² / (3 Σ m) over the particles whose centre lies in the cell, ū = Σ m v / Σ m
+// their mass-weighted mean velocity (translational, per degree of freedom, m²/s², no bin-bias
+// correction); NaN in a cell without particles.
+std::vector<double> ensemble_theta(const grid::StaggeredGrid& grid, const Particles& p);
+
 class GranularTemperature {
 public:
     explicit GranularTemperature(const grid::StaggeredGrid& grid);

@@ -42,6 +42,7 @@ void add_tfm_schema(CaseSchema& schema) {
     t.key("end_time", ValueType::Real, "simulated time").units("s").default_value(0.2).min(0.0, false);
     t.key("output_interval", ValueType::Real, "time between samples and field steps").units("s").default_value(0.01).min(0.0, false);
     t.key("fields", ValueType::Boolean, "write fields.h5/.xmf").default_value(true);
+    t.key("average_start", ValueType::Real, "start of the time averages of averages.h5 (eps_s, Theta)").units("s").default_value(0.0).min(0.0);
     TableSpec& k = t.table("ktgf", "KTGF closure set (mlf tfm closures)");
     k.key("rdf", ValueType::String, "radial distribution function").default_value(std::string("carnahan_starling"));
     k.key("viscosity", ValueType::String, "shear viscosity").default_value(std::string("gidaspow"));
@@ -104,6 +105,10 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     sc.end_time = t.real("end_time");
     sc.output_interval = t.real("output_interval");
     sc.write_fields = t.boolean("fields");
+    sc.average_start = t.real("average_start");
+    if (sc.average_start >= sc.end_time)
+        throw InputError(fmt::format("[{}] average_start = {} s is not before end_time = {} s", t.path(), sc.average_start,
+                                     sc.end_time));
     validate(s);
     make_drag_law(s.drag);  // unknown names fail here, before any work
     return sc;
@@ -148,6 +153,8 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
     TfmRunResult r;
     const auto& g = sc.settings.grid;
     double prev_z = 0, prev_t = 0;
+    std::vector<double> eps_sum(g.cell_count(), 0.0), theta_sum(g.cell_count(), 0.0);
+    long average_samples = 0;
     auto record = [&] {
         const auto b = find_bubbles(g, solver.state().eps_s);
         const Bubble big = b.empty() ? Bubble{} : b.front();
@@ -161,6 +168,11 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
         r.bubble_diameter = big.diameter;
         r.bubble_z = big.z;
         if (fields) write_fields(*fields, solver);
+        if (solver.state().time >= sc.average_start - 1e-12) {
+            for (std::size_t c = 0; c < g.cell_count(); ++c)
+                eps_sum[c] += solver.state().eps_s[c], theta_sum[c] += solver.state().theta[c];
+            ++average_samples;
+        }
     };
     record();
     const auto t0 = std::chrono::steady_clock::now();
@@ -176,6 +188,21 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
     write_file_atomic(out / "series.csv", series);
     m.add_file(std::filesystem::relative(out / "series.csv", m.run_dir()).string(), "tfm time series (bubble, pressure drop, mass)");
     if (fields) m.add_file(std::filesystem::relative(fields->xmf_path(), m.run_dir()).string(), "tfm fields (XDMF)");
+    if (average_samples > 0) {
+        for (std::size_t c = 0; c < g.cell_count(); ++c) eps_sum[c] /= average_samples, theta_sum[c] /= average_samples;
+        std::filesystem::remove(out / "averages.h5");
+        FieldSeriesWriter w(out, xdmf_grid(g), "averages");
+        w.write_step(sc.end_time, CellFields{{"eps_s_mean", {eps_sum, 1, "1"}}, {"theta_mean", {theta_sum, 1, "m^2/s^2"}}});
+        m.add_file(std::filesystem::relative(w.xmf_path(), m.run_dir()).string(),
+                   "tfm time-averaged fields (eps_s_mean, theta_mean) (XDMF)");
+    }
+    const nlohmann::json theta = {
+        {"definition", "granular temperature Theta = (1/3)<c.c> of the solids phase per cell (translational, per "
+                       "degree of freedom) = the DPM's ensemble theta_e"},
+        {"units", "m^2/s^2"},
+        {"snapshots", {{"file", "fields.h5"}, {"dataset", "theta"}, {"interval_s", sc.output_interval}}},
+        {"time_average", {{"file", "averages.h5"}, {"dataset", "theta_mean"}, {"window_s", {sc.average_start, sc.end_time}},
+                          {"sample_interval_s", sc.output_interval}, {"samples", average_samples}}}};
     nlohmann::json limited_by = nlohmann::json::object();
     for (std::size_t l = 0; l < kDtLimitCount; ++l)
         if (solver.stats().limited_by[l] > 0) limited_by[to_string(static_cast<DtLimit>(l))] = solver.stats().limited_by[l];
@@ -184,7 +211,7 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
                           {"dt_limited_by", limited_by},
                           {"cell_steps_per_s", r.cell_steps_per_s}, {"bubble_diameter_m", r.bubble_diameter},
                           {"bubble_z_m", r.bubble_z}, {"rise_velocity_m_s", r.rise_velocity},
-                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}});
+                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}, {"theta", theta}});
     m.add_wall_time("tfm", r.wall_seconds);
     return r;
 }

@@ -3,6 +3,7 @@
 // its boundaries (distributor background velocity, jets, pressure outlet, walls), the drag law and
 // the KTGF closure set (names and coefficients, or a closure file written by the fitting module),
 // the numerics, and what to record. run_tfm_scene writes fields.h5/.xmf (ε_s, Θ, p, u_g, u_s),
+// averages.h5/.xmf (ε_s and Θ averaged over the recorded samples from average_start),
 // series.csv (time, dt, bubble size and position, pressure drop, solids mass) and bubbles.csv.
 #include <filesystem>
 #include <string>
@@ -20,6 +21,7 @@ struct TfmScene {
     double end_time = 0.2;      // s
     double output_interval = 0.01;  // s between recorded samples / field steps
     bool write_fields = true;
+    double average_start = 0.0;     // s; averages.h5 (ε_s, Θ) over [average_start, end_time]
 };
 
 // The [tfm] table of the case schema (called from workflows/case_schema.cpp).

@@ -3,6 +3,7 @@
 // its checkpoint and resumed writes the same series, bubbles, snapshots and averages, bit for bit,
 // as the uninterrupted run (docs/physics/dpm.md §4: restarts must not drift).
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -154,7 +155,9 @@ TEST(DpmScene, ResumeFromTheCheckpointGivesTheSameAnswer) {
         EXPECT_EQ(a.list("/"), b.list("/")) << file;
         for (const auto& name : a.list("/" + last))
             if (a.is_dataset("/" + last + "/" + name) && name != "id" && name != "species") {
-                EXPECT_EQ(a.read_reals("/" + last + "/" + name).values, b.read_reals("/" + last + "/" + name).values)
+                // Bit for bit (theta_e is NaN in cells without particles, and NaN != NaN).
+                const auto va = a.read_reals("/" + last + "/" + name).values, vb = b.read_reals("/" + last + "/" + name).values;
+                EXPECT_TRUE(va.size() == vb.size() && std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0)
                     << file << " " << last << "/" << name;
             }
     }

@@ -121,3 +121,35 @@ TEST(Bubbles, BedBubblesExcludeTheFreeboard) {
     for (int k = 12; k < 20; ++k) eps[g.cell(5, 0, k)] = 0.9;
     EXPECT_EQ(find_bed_bubbles(g, eps).size(), 1u);
 }
+
+// The instantaneous ensemble θ_e that the DPM writes beside the TFM's Θ (fields.h5 "theta_e"):
+// a synthetic set whose cell means and fluctuations are known gives the exact value.
+//   cell 0: 6 equal particles at ū ± a e_x, ū ± b e_y, ū ± c e_z → θ_e = (a² + b² + c²)/9;
+//   cell 1: masses m₁, m₂ at v₁, v₂ along z → θ_e = m₁m₂(v₁ − v₂)²/(3(m₁ + m₂)²) (mass weighting);
+//   cell 2: one particle → 0; cell 3: empty → NaN.
+TEST(GranularTemperature, InstantaneousEnsembleThetaIsExact) {
+    const double h = 0.01;
+    grid::StaggeredGrid g({4, 1, 1}, {h, h, h});
+    Particles p;
+    const Species small = test::glass(1e-3), large = test::glass(2e-3);
+    const double ux = 0.7, uy = -0.2, uz = 1.3, a = 0.05, b = 0.11, c = 0.02;
+    const double dv[6][3] = {{a, 0, 0}, {-a, 0, 0}, {0, b, 0}, {0, -b, 0}, {0, 0, c}, {0, 0, -c}};
+    for (int k = 0; k < 6; ++k)
+        p.add(small, 0, 0.001 + 0.0015 * k, 0.005, 0.005, ux + dv[k][0], uy + dv[k][1], uz + dv[k][2]);
+    const double v1 = 0.4, v2 = -0.1;
+    p.add(small, 0, h + 0.003, 0.005, 0.005, 0.0, 0.0, v1);
+    p.add(large, 1, h + 0.007, 0.005, 0.005, 0.0, 0.0, v2);
+    p.add(small, 0, 2 * h + 0.005, 0.005, 0.005, 3.0, 1.0, -2.0);
+    const std::vector<double> t = ensemble_theta(g, p);
+    ASSERT_EQ(t.size(), 4u);
+    EXPECT_NEAR(t[0], (a * a + b * b + c * c) / 9.0, 1e-15);
+    const double m1 = small.mass(), m2 = large.mass();
+    EXPECT_NEAR(t[1], m1 * m2 * (v1 - v2) * (v1 - v2) / (3.0 * (m1 + m2) * (m1 + m2)), 1e-14);
+    EXPECT_EQ(t[2], 0.0);
+    EXPECT_TRUE(std::isnan(t[3]));
+    // The time-averaged field of the same sample is the same θ_e (theta_e_mean of averages.h5).
+    GranularTemperature avg(g);
+    avg.sample(p);
+    const auto mean = avg.ensemble(false);
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(mean[k], t[k]);
+}
