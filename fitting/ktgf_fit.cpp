@@ -1,5 +1,6 @@
 #include "fitting/ktgf_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -315,8 +316,14 @@ KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest&
     write_csv(manifest.path("ktgf_cooling_fit.csv"), cool);
     manifest.add_file("ktgf_cooling_fit.csv", "cooling curves and the fitted Haff law");
 
-    const auto file = fitted_closure_file(out.restitution, out.pressure, out.viscosity, out.dissipation,
-                                          "mlf ktgf stage: DEM cooling and Lees-Edwards shear");
+    auto file = fitted_closure_file(out.restitution, out.pressure, out.viscosity, out.dissipation,
+                                    "mlf ktgf stage: DEM cooling and Lees-Edwards shear");
+    if (settings.density > 0.0) {
+        ktgf::KtgfFitRange range{1.0, 0.0, settings.diameter, settings.density, settings.e_input, settings.friction};
+        for (const auto& c : curves) range.phi_min = std::min(range.phi_min, c.solid_fraction), range.phi_max = std::max(range.phi_max, c.solid_fraction);
+        for (double p : phi) range.phi_min = std::min(range.phi_min, p), range.phi_max = std::max(range.phi_max, p);
+        file.fitted_for = range;
+    }
     ktgf::write_ktgf_closure_file(manifest.path(settings.out), file);
     manifest.add_file(settings.out, "fitted KTGF closure file for the TFM");
 

@@ -79,11 +79,15 @@ ktgf::KtgfClosureFile fitted_closure_file(const RestitutionFitResult& e_fit, con
 // manifest's folder (written by dpm/granular_campaign.hpp, or by the user in the same columns),
 // fits e_eff and the prefactors, and writes there: `out` (the closure file), ktgf_groups.csv
 // (measured groups against ε_s with σ, the standard closures at the input e and at e_eff, the
-// fitted ones), ktgf_cooling_fit.csv (Θ(t) and the fitted Haff curve) and ktgf_fit.json.
+// fitted ones), ktgf_cooling_fit.csv (Θ(t) and the fitted Haff curve) and ktgf_fit.json. The
+// closure file records in [ktgf.fitted_for] the solids-fraction range of all fitted scenes and the
+// particles (d, ρ, input e, μ) it was fitted for.
 struct KtgfFitSettings {
     double e_input = 0.9;    // the spring–dashpot's input e (for the "standard" curves)
     double e_binary = 0.9;   // binary-collision e of the integrator (reported beside e_eff)
     double diameter = 0.0;   // m, of the cooling curves
+    double density = 0.0;    // kg/m³ of the particles (recorded in [ktgf.fitted_for]; 0: no record)
+    double friction = 0.0;   // their Coulomb μ (recorded in [ktgf.fitted_for])
     std::string out = "closures.toml";
 };
 

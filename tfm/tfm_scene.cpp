@@ -1,9 +1,11 @@
 #include "tfm/tfm_scene.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "closures/ktgf/closure_file.hpp"
 #include "core/atomic_file.hpp"
@@ -60,8 +62,12 @@ void add_tfm_schema(CaseSchema& schema) {
 }
 
 namespace {
-ktgf::KtgfSet ktgf_from_case(const CaseTable& t) {
-    if (t.has("closures")) return ktgf::make_ktgf_set(ktgf::read_ktgf_closure_file(t.string("closures")));
+ktgf::KtgfSet ktgf_from_case(const CaseTable& t, std::optional<ktgf::KtgfFitRange>& fit) {
+    if (t.has("closures")) {
+        const ktgf::KtgfClosureFile file = ktgf::read_ktgf_closure_file(t.string("closures"));
+        fit = file.fitted_for;
+        return ktgf::make_ktgf_set(file);
+    }
     const CaseTable& k = t.table("ktgf");
     ktgf::KtgfModelNames n{k.string("rdf"), k.string("viscosity"), k.string("conductivity"), k.string("dissipation"),
                            k.string("friction")};
@@ -90,7 +96,8 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     s.bc.face(2, 1).kind = grid::BoundaryKind::PressureOutlet;
     s.phases = PhaseProperties{t.real("rho_g"), t.real("mu_g"), t.real("rho_s"), t.real("d"), 9.81};
     s.drag = t.string("drag");
-    s.ktgf = ktgf_from_case(t);
+    s.ktgf = ktgf_from_case(t, sc.closure_fit);
+    if (t.has("closures")) sc.closure_source = t.string("closures");
     s.theta_model = theta_model_from_string(t.string("theta"));
     s.solids_wall = solids_wall_from_string(t.string("solids_wall"));
     s.jj_wall = ktgf::JohnsonJacksonWall{t.real("specularity"), t.real("wall_restitution"), 0.63};
@@ -143,6 +150,62 @@ void write_fields(FieldSeriesWriter& w, const TfmSolver& solver) {
 }
 }  // namespace
 
+namespace {
+// Warnings about closures fitted for something else than what the TFM meets: other particles
+// (at the start), solids fractions outside the fitted range (once, when first seen, and a summary
+// with the extremes at the end).
+class ClosureRangeCheck {
+public:
+    ClosureRangeCheck(const TfmScene& sc, Manifest& m) : sc_(sc), m_(m) {
+        if (!sc.closure_fit) return;
+        const auto& f = *sc.closure_fit;
+        const auto& ph = sc.settings.phases;
+        auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6 * std::abs(b); };
+        if (differs(ph.d, f.diameter) || differs(ph.rho_s, f.density))
+            m_.add_warning(fmt::format("tfm: the closure file {} was fitted for particles of d = {:.4g} m, rho = {:.5g} kg/m^3 "
+                             "(e = {:.4g}, friction = {:.4g}); the scene's particles are d = {:.4g} m, "
+                             "rho = {:.5g} kg/m^3",
+                             sc.closure_source, f.diameter, f.density, f.e, f.friction, ph.d, ph.rho_s));
+    }
+    void sample(const grid::CellField& eps_s) {
+        if (!sc_.closure_fit) return;
+        const auto& f = *sc_.closure_fit;
+        for (std::size_t c = 0; c < eps_s.data.size(); ++c) {
+            const double e = eps_s[c];
+            if (e < 1e-3) continue;  // cells without solids: no closure is used there
+            ++cells_;
+            if (e <= f.phi_max && e >= f.phi_min) continue;
+            ++outside_;
+            hi_ = std::max(hi_, e), lo_ = std::min(lo_, e);
+            if (!told_) {
+                told_ = true;
+                spdlog::warn("tfm: solids fraction {:.3g} lies outside the range {:.3g}-{:.3g} the closures of {} were "
+                             "fitted over (reported once; the summary is in the manifest)",
+                             e, f.phi_min, f.phi_max, sc_.closure_source);
+            }
+        }
+    }
+    void finish() {
+        if (!sc_.closure_fit || outside_ == 0) return;
+        const auto& f = *sc_.closure_fit;
+        std::string seen;
+        if (hi_ > f.phi_max) seen += fmt::format("up to {:.3g}", hi_);
+        if (lo_ < f.phi_min) seen += fmt::format("{}down to {:.3g}", seen.empty() ? "" : " and ", lo_);
+        m_.add_warning(fmt::format("tfm: the closures of {} were fitted over solids fractions {:.3g}-{:.3g}; the TFM's "
+                                   "solids fraction went {} ({:.1f}% of the cell samples holding solids lie outside)",
+                                   sc_.closure_source, f.phi_min, f.phi_max, seen,
+                                   100.0 * static_cast<double>(outside_) / static_cast<double>(cells_)));
+    }
+
+private:
+    const TfmScene& sc_;
+    Manifest& m_;
+    bool told_ = false;
+    long cells_ = 0, outside_ = 0;
+    double hi_ = 0.0, lo_ = 1.0;
+};
+}  // namespace
+
 TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out, Manifest& m) {
     std::filesystem::create_directories(out);
     TfmSolver solver(sc.settings);
@@ -155,7 +218,9 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
     double prev_z = 0, prev_t = 0;
     std::vector<double> eps_sum(g.cell_count(), 0.0), theta_sum(g.cell_count(), 0.0);
     long average_samples = 0;
+    ClosureRangeCheck range_check(sc, m);
     auto record = [&] {
+        range_check.sample(solver.state().eps_s);
         const auto b = find_bubbles(g, solver.state().eps_s);
         const Bubble big = b.empty() ? Bubble{} : b.front();
         const double dp = solver.pressure_drop();
@@ -182,6 +247,7 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
         record();
     }
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    range_check.finish();
     r.steps = solver.stats().steps;
     r.rejected = solver.stats().rejected;
     r.cell_steps_per_s = r.steps * static_cast<double>(g.cell_count()) / std::max(r.wall_seconds, 1e-9);

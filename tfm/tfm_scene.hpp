@@ -6,8 +6,10 @@
 // averages.h5/.xmf (ε_s and Θ averaged over the recorded samples from average_start),
 // series.csv (time, dt, bubble size and position, pressure drop, solids mass) and bubbles.csv.
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "closures/ktgf/closure_file.hpp"
 #include "core/case_file.hpp"
 #include "core/manifest.hpp"
 #include "tfm/tfm_solver.hpp"
@@ -22,6 +24,10 @@ struct TfmScene {
     double output_interval = 0.01;  // s between recorded samples / field steps
     bool write_fields = true;
     double average_start = 0.0;     // s; averages.h5 (ε_s, Θ) over [average_start, end_time]
+    // A closure file's fit range and particles ([ktgf.fitted_for]); run_tfm_scene warns where the
+    // scene leaves them.
+    std::optional<ktgf::KtgfFitRange> closure_fit;
+    std::string closure_source;
 };
 
 // The [tfm] table of the case schema (called from workflows/case_schema.cpp).

@@ -35,6 +35,8 @@ void run_ktgf_stage(const CaseTable& t, Manifest& m) {
     f.e_input = s.material.e_n;
     f.e_binary = data.binary_restitution;
     f.diameter = s.material.diameter;
+    f.density = s.material.density;
+    f.friction = s.material.friction;
     f.out = s.out;
     fitting::run_ktgf_fit_stage(f, m);
     for (const auto& png : run_plot_script("ktgf_closures.py", {m.run_dir().string()}))

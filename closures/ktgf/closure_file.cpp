@@ -53,6 +53,39 @@ struct Reader {
         return name;
     }
 
+    // Every key of `required` must be in table t (named [table] in the message).
+    void require(const toml::table& t, const std::vector<std::string>& required, const std::string& table,
+                 const std::string& why) const {
+        std::vector<std::string> missing;
+        for (const auto& k : required)
+            if (!t.contains(k)) missing.push_back(k);
+        if (!missing.empty())
+            throw InputError(fmt::format("{}:{}: [{}] lacks {} ({})", source, t.source().begin.line, table,
+                                         join(missing, ", "), why));
+    }
+
+    void fitted_for(const toml::table& t, KtgfFitRange& f) const {
+        const std::vector<std::string> known{"phi_min", "phi_max", "diameter", "density", "e", "friction"};
+        for (const auto& [k, node] : t) {
+            const std::string key(k.str());
+            double* target = key == "phi_min"    ? &f.phi_min
+                             : key == "phi_max"  ? &f.phi_max
+                             : key == "diameter" ? &f.diameter
+                             : key == "density"  ? &f.density
+                             : key == "e"        ? &f.e
+                             : key == "friction" ? &f.friction
+                                                 : nullptr;
+            if (!target) unknown(node, key, known, "ktgf.fitted_for");
+            *target = real(node, key);
+        }
+        require(t, known, "ktgf.fitted_for", "a fit range names the solids fractions and the particles it was fitted for");
+        if (!(f.phi_min > 0.0) || !(f.phi_max >= f.phi_min) || f.phi_max >= 1.0)
+            fail(t, fmt::format("[ktgf.fitted_for] phi_min = {}, phi_max = {}: need 0 < phi_min <= phi_max < 1", f.phi_min,
+                                f.phi_max));
+        if (!(f.diameter > 0.0) || !(f.density > 0.0) || !(f.e > 0.0) || f.e > 1.0 || f.friction < 0.0)
+            fail(t, "[ktgf.fitted_for] needs diameter > 0, density > 0, e in (0, 1] and friction >= 0");
+    }
+
     void coefficients(const toml::table& t, KtgfCoefficients& c) const {
         const std::vector<std::string> known{"e", "c_p", "c_mu", "c_lambda", "c_kappa", "c_gamma"};
         for (const auto& [k, node] : t) {
@@ -68,6 +101,7 @@ struct Reader {
             *target = real(node, key);
         }
         check_ktgf_coefficients(c, source + ": [ktgf.coefficients]");
+        require(t, known, "ktgf.coefficients", "a closure file names every coefficient; 1 is the theory's prefactor");
     }
 
     void meta(const toml::table& t, std::map<std::string, std::string>& out) const {
@@ -91,7 +125,7 @@ struct Reader {
         KtgfClosureFile out;
         const std::vector<std::string> known{"format_version", "rdf",         "viscosity",    "conductivity",
                                              "dissipation",    "friction",    "slip_production", "coefficients",
-                                             "meta"};
+                                             "fitted_for",     "meta"};
         for (const auto& [k, node] : *t) {
             const std::string key(k.str());
             if (key == "format_version") {
@@ -106,11 +140,17 @@ struct Reader {
             else if (key == "coefficients") {
                 if (!node.is_table()) fail(node, "[ktgf.coefficients] must be a table");
                 coefficients(*node.as_table(), out.coefficients);
+            } else if (key == "fitted_for") {
+                if (!node.is_table()) fail(node, "[ktgf.fitted_for] must be a table");
+                out.fitted_for.emplace();
+                fitted_for(*node.as_table(), *out.fitted_for);
             } else if (key == "meta") {
                 if (!node.is_table()) fail(node, "[ktgf.meta] must be a table");
                 meta(*node.as_table(), out.meta);
             } else unknown(node, key, known, "ktgf");
         }
+        require(*t, {"rdf", "viscosity", "conductivity", "dissipation", "friction", "coefficients"}, "ktgf",
+                "a closure file names the model of every quantity and its [ktgf.coefficients]");
         return out;
     }
 };
@@ -128,6 +168,12 @@ std::string to_toml(const KtgfClosureFile& f) {
     s += fmt::format("e = {:.17g}\nc_p = {:.17g}\nc_mu = {:.17g}\nc_lambda = {:.17g}\nc_kappa = {:.17g}\n"
                      "c_gamma = {:.17g}\n",
                      c.e, c.c_p, c.c_mu, c.c_lambda, c.c_kappa, c.c_gamma);
+    if (f.fitted_for) {
+        const KtgfFitRange& r = *f.fitted_for;
+        s += fmt::format("\n[ktgf.fitted_for]\nphi_min = {:.17g}\nphi_max = {:.17g}\ndiameter = {:.17g}\n"
+                         "density = {:.17g}\ne = {:.17g}\nfriction = {:.17g}\n",
+                         r.phi_min, r.phi_max, r.diameter, r.density, r.e, r.friction);
+    }
     if (!f.meta.empty()) {
         s += "\n[ktgf.meta]\n";
         for (const auto& [k, v] : f.meta) s += fmt::format("{} = {}\n", quoted(k), quoted(v));

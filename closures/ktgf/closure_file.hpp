@@ -17,22 +17,40 @@
 //   c_lambda = 1.0
 //   c_kappa = 1.0
 //   c_gamma = 1.0
+//   [ktgf.fitted_for]                # optional: what a fit was made for (written by the fit)
+//   phi_min = 0.1                    # solids-fraction range of the DEM scenes fitted
+//   phi_max = 0.4
+//   diameter = 0.001                 # m, the particles of the DEM scenes
+//   density = 2500                   # kg/m³
+//   e = 0.97                         # their input normal restitution
+//   friction = 0.1                   # their Coulomb friction
 //   [ktgf.meta]                      # free text/number metadata (source run, fit residual, ...)
 //
 // Reading is strict: an unknown key, a wrong type, an unknown model name or a coefficient out of
-// range throws InputError naming the file, line and key. Absent keys keep the defaults.
+// range throws InputError naming the file, line and key; so does a missing [ktgf] or
+// [ktgf.coefficients] table, model name or coefficient (a closure file names all of them; nothing
+// falls back to a default), or a [ktgf.fitted_for] without one of its keys. Only format_version,
+// slip_production (false), [ktgf.fitted_for] and [ktgf.meta] may be left out.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "closures/ktgf/ktgf_set.hpp"
 
 namespace mlf::ktgf {
 
+struct KtgfFitRange {
+    double phi_min = 0, phi_max = 0;       // solids fractions of the fitted scenes
+    double diameter = 0, density = 0;      // m, kg/m³
+    double e = 0, friction = 0;            // input normal restitution, Coulomb μ
+};
+
 struct KtgfClosureFile {
     KtgfModelNames names;
     KtgfCoefficients coefficients;
     bool slip_production = false;
+    std::optional<KtgfFitRange> fitted_for;
     std::map<std::string, std::string> meta;
 };
 

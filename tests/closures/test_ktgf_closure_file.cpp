@@ -43,11 +43,44 @@ TEST(KtgfClosureFile, RoundTripKeepsNamesAndCoefficients) {
     EXPECT_TRUE(set.use_slip_production);
 }
 
-TEST(KtgfClosureFile, AbsentKeysKeepDefaults) {
-    const KtgfClosureFile f = parse_ktgf_closure_file("[ktgf]\n[ktgf.coefficients]\ne = 0.95\n", "fit.toml");
+// A complete file (what the fit writes, without meta); `drop` removes the lines that start with it.
+std::string complete(const std::string& drop = "") {
+    const std::string lines[] = {"[ktgf]", "rdf = \"carnahan_starling\"", "viscosity = \"gidaspow\"",
+                                 "conductivity = \"gidaspow\"", "dissipation = \"lun\"", "friction = \"schaeffer\"",
+                                 "[ktgf.coefficients]", "e = 0.95", "c_p = 1", "c_mu = 1", "c_lambda = 1", "c_kappa = 1",
+                                 "c_gamma = 1", "[ktgf.fitted_for]", "phi_min = 0.1", "phi_max = 0.4",
+                                 "diameter = 0.001", "density = 2500", "e = 0.97", "friction = 0.1"};
+    std::string s;
+    for (const auto& l : lines)
+        if (drop.empty() || l.rfind(drop, 0) != 0) s += l + "\n";
+    return s;
+}
+
+TEST(KtgfClosureFile, CompleteFileReadsWithItsFitRange) {
+    const KtgfClosureFile f = parse_ktgf_closure_file(complete(), "fit.toml");
     EXPECT_EQ(f.coefficients.e, 0.95);
-    EXPECT_EQ(f.coefficients.c_p, 1.0);
-    EXPECT_EQ(f.names.rdf, "carnahan_starling");
+    ASSERT_TRUE(f.fitted_for.has_value());
+    EXPECT_EQ(f.fitted_for->phi_max, 0.4);
+    EXPECT_EQ(f.fitted_for->friction, 0.1);
+    // The range is optional: a hand-written closure set has none.
+    const std::string without = complete().substr(0, complete().find("[ktgf.fitted_for]"));
+    EXPECT_FALSE(parse_ktgf_closure_file(without, "fit.toml").fitted_for.has_value());
+}
+
+// A closure file lacking a coefficient, a model name or a table is bad input naming what is
+// missing (exit status 2 through InputError), never a silent default.
+TEST(KtgfClosureFile, MissingEntriesAreNamed) {
+    const std::string coef = error_of(complete("c_kappa"));
+    EXPECT_NE(coef.find("[ktgf.coefficients] lacks c_kappa"), std::string::npos) << coef;
+    EXPECT_NE(coef.find("fit.toml:7"), std::string::npos) << coef;
+    const std::string name = error_of(complete("viscosity"));
+    EXPECT_NE(name.find("[ktgf] lacks viscosity"), std::string::npos) << name;
+    const std::string table = error_of("[ktgf]\nrdf = \"carnahan_starling\"\nviscosity = \"gidaspow\"\n"
+                                       "conductivity = \"gidaspow\"\ndissipation = \"lun\"\nfriction = \"schaeffer\"\n");
+    EXPECT_NE(table.find("[ktgf] lacks coefficients"), std::string::npos) << table;
+    const std::string range = error_of(complete("density"));
+    EXPECT_NE(range.find("[ktgf.fitted_for] lacks density"), std::string::npos) << range;
+    EXPECT_NE(error_of("").find("missing table [ktgf]"), std::string::npos);
 }
 
 TEST(KtgfClosureFile, StrictReadingNamesLineAndKey) {

@@ -311,6 +311,7 @@ TEST(RoughCooling, TranslationalRotationalExchangeFollowsLuding1998) {
     s.particles = 1000;
     s.duration = 0.25;
     s.samples = 25;
+    s.rotation_warmup_collisions = 0;  // the exchange from spins at rest, as in Luding et al.
     const CoolingResult r = run_cooling(m, s);
     const double q = 0.4, eta = q * (1.0 + beta) / (2.0 * (1.0 + q));
     const double A = 0.25 * (1.0 - e * e) + eta * (1.0 - eta), B = eta * eta / q, C = eta / q * (1.0 - eta / q);

@@ -14,3 +14,5 @@ set_tests_properties(tfm_run_overpacking_exits_3 PROPERTIES LABELS unit TIMEOUT 
 # The scenes where the step controller used to collapse and the pressure drop turned negative.
 mlf_add_test(test_tfm_robustness SOURCES test_tfm_robustness.cpp DEPENDS mlf::tfm LABELS validation TIMEOUT 120)
 mlf_add_test(test_tfm_robustness_long SOURCES test_tfm_robustness_long.cpp DEPENDS mlf::tfm LABELS long TIMEOUT 1200)
+# A closure file's fit range and particles against the TFM scene that loads it.
+mlf_add_test(test_tfm_closure_range SOURCES test_tfm_closure_range.cpp DEPENDS mlf::tfm LABELS unit TIMEOUT 60)
