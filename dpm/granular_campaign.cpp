@@ -1,5 +1,6 @@
 #include "dpm/granular_campaign.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -7,11 +8,13 @@
 
 #include "closures/ktgf/dissipation_lun.hpp"
 #include "closures/ktgf/g0_carnahan_starling.hpp"
+#include "closures/ktgf/ktgf_set.hpp"
 #include "core/case_file.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "core/strings.hpp"
 #include "dpm/contact/families.hpp"
 
 namespace mlf::dpm {
@@ -56,6 +59,16 @@ void add_ktgf_schema(CaseSchema& schema) {
     t.key("shear_warmup_collisions", ValueType::Real, "collisions per particle before averaging").default_value(40.0).min(0.0);
     t.key("shear_average_collisions", ValueType::Real, "collisions per particle averaged").default_value(80.0).min(1.0);
     t.key("blocks", ValueType::Integer, "blocks of the block averages").default_value(std::int64_t{10}).min(2).max(1000);
+    t.key("viscosity_form", ValueType::String, "shear-viscosity form of the closure file (fitted: its prefactor, and "
+                                               "for chialvo_sundaresan its jamming fraction)")
+        .default_value(std::string("gidaspow"))
+        .check([](const CaseValue& v) {
+            const auto& names = ktgf::ktgf_registries().viscosity.names();
+            const auto& name = std::get<std::string>(v);
+            return std::find(names.begin(), names.end(), name) != names.end()
+                       ? std::string()
+                       : fmt::format("unknown viscosity form '{}'; known: {}", name, join(names, ", "));
+        });
     t.key("out", ValueType::String, "closure file, relative to the stage folder").default_value(std::string("closures.toml"));
     TableSpec& d = t.table("shear_domain", "boundaries of the simple shear scenes (gradient z, flow x)");
     d.key("x", ValueType::String, "flow direction").default_value(std::string("periodic")).choices({"periodic", "walls"});
@@ -101,6 +114,7 @@ GranularCampaignSettings granular_campaign_settings(const CaseTable& c) {
     s.shear_average = c.real("shear_average_collisions");
     s.blocks = static_cast<int>(c.integer("blocks"));
     s.out = c.string("out");
+    s.viscosity_form = c.string("viscosity_form");
     if (s.cooling_fractions.empty())
         throw InputError("[ktgf] cooling_fractions is empty: the restitution fit needs at least one cooling scene");
     if (s.shear_fractions.empty())

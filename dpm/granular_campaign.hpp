@@ -27,6 +27,7 @@
 //   shear_warmup_collisions = 40
 //   shear_average_collisions = 80
 //   blocks = 10                # block averages
+//   viscosity_form = "gidaspow"  # or "kuipers", "chialvo_sundaresan" (closures/ktgf/ktgf_set.hpp)
 //   out = "closures.toml"      # closure file, relative to the stage folder
 //   [ktgf.shear_domain]        # boundaries of the shear scenes: x = "periodic" | "walls",
 //   x = "periodic"             #   y = "periodic" | "walls", z = "lees_edwards"
@@ -61,6 +62,7 @@ struct GranularCampaignSettings {
     double shear_theta = 0.01, shear_warmup = 40, shear_average = 80;
     int blocks = 10;
     std::string out = "closures.toml";
+    std::string viscosity_form = "gidaspow";  // of the closure file (fitting/ktgf_fit.hpp)
     std::array<Boundary, 3> shear_boundary{Boundary::Periodic, Boundary::Periodic, Boundary::LeesEdwards};
 };
 

@@ -6,11 +6,14 @@
 
 #include <ceres/ceres.h>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "closures/ktgf/dissipation_lun.hpp"
 #include "closures/ktgf/g0_carnahan_starling.hpp"
+#include "closures/ktgf/ktgf_set.hpp"
 #include "closures/ktgf/shear_viscosity_gidaspow.hpp"
 #include "core/errors.hpp"
+#include "core/strings.hpp"
 
 namespace mlf::fitting {
 
@@ -198,6 +201,75 @@ PrefactorFitResult fit_prefactor(const std::string& group, const std::vector<Gro
     return r;
 }
 
+namespace {
+struct ChialvoSundaresanResidual {
+    double phi, g0, e, value, sigma;
+    template <class T>
+    bool operator()(const T* c, const T* phi_c, T* r) const {
+        r[0] = (c[0] * ktgf::chialvo_sundaresan_viscosity(T(phi), T(g0), T(1.0), 1.0, 1.0, e, phi_c[0]) - value) / sigma;
+        return true;
+    }
+};
+}  // namespace
+
+double ViscosityFormFit::group(double phi, double e) const {
+    auto model = ktgf::ktgf_registries().viscosity.create(form);
+    if (auto* cs = std::get_if<ktgf::ShearViscosityChialvoSundaresan>(&model)) cs->phi_c = phi_c;
+    return c * std::visit([&](const auto& m) { return m.mu_s(phi, g0(phi), 1.0, 1.0, 1.0, e); }, model);
+}
+
+std::vector<ViscosityFormFit> fit_viscosity_forms(const std::vector<GroupPoint>& points, double e) {
+    std::vector<ViscosityFormFit> out;
+    double phi_max = 0.0;
+    for (const auto& p : points) phi_max = std::max(phi_max, p.solid_fraction);
+    for (const std::string& form : ktgf::ktgf_registries().viscosity.names()) {
+        ViscosityFormFit f;
+        f.form = form;
+        f.n_points = static_cast<int>(points.size());
+        if (form != "chialvo_sundaresan") {
+            f.phi_c = kNaN, f.phi_c_se = kNaN;
+            std::vector<GroupPoint> pts = points;
+            for (auto& p : pts) {
+                const auto model = ktgf::ktgf_registries().viscosity.create(form);
+                p.standard = std::visit([&](const auto& m) { return m.mu_s(p.solid_fraction, g0(p.solid_fraction), 1.0, 1.0, 1.0, e); }, model);
+            }
+            const PrefactorFitResult r = fit_prefactor("mu_" + form, pts);
+            f.c = r.c, f.c_se = r.c_se, f.reduced_chi2 = r.reduced_chi2, f.n_free = 1, f.warnings = r.warnings;
+            out.push_back(f);
+            continue;
+        }
+        double c = 1.0, phi_c = std::max(0.636, phi_max + 0.05);
+        ceres::Problem problem;
+        bool weighted = true;
+        for (const auto& p : points) weighted = weighted && p.sigma > 0.0;
+        for (const auto& p : points)
+            problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ChialvoSundaresanResidual, 1, 1, 1>(
+                                         new ChialvoSundaresanResidual{p.solid_fraction, g0(p.solid_fraction), e, p.value,
+                                                                       weighted ? p.sigma : std::fabs(p.value)}),
+                                     nullptr, &c, &phi_c);
+        problem.SetParameterLowerBound(&phi_c, 0, phi_max + 0.02);
+        problem.SetParameterUpperBound(&phi_c, 0, 0.74);
+        problem.SetParameterLowerBound(&c, 0, 1e-3);
+        const ceres::Solver::Summary summary = solve(problem);
+        f.c = c, f.phi_c = phi_c, f.n_free = 2;
+        const int dof = f.n_points - 2;
+        f.reduced_chi2 = dof > 0 ? 2.0 * summary.final_cost / dof : kNaN;
+        Eigen::MatrixXd cov, corr;
+        const double scale = weighted ? 1.0 : (dof > 0 ? f.reduced_chi2 : kNaN);
+        if (dof > 0 && covariance(problem, {&c, &phi_c}, scale, {"c_mu", "phi_c"}, cov, corr, f.warnings)) {
+            f.c_se = std::sqrt(cov(0, 0)), f.phi_c_se = std::sqrt(cov(1, 1));
+        } else {
+            f.c_se = f.phi_c_se = kNaN;
+        }
+        if (phi_c <= phi_max + 0.02 + 1e-9 || phi_c >= 0.74 - 1e-9)
+            f.warnings.push_back(fmt::format("mu_chialvo_sundaresan: phi_c = {:.4f} ended on its bound; the data do not "
+                                             "fix the jamming fraction",
+                                             phi_c));
+        out.push_back(f);
+    }
+    return out;
+}
+
 ktgf::KtgfClosureFile fitted_closure_file(const RestitutionFitResult& e_fit, const PrefactorFitResult& p_fit,
                                           const PrefactorFitResult& mu_fit, const PrefactorFitResult& gamma_fit,
                                           const std::string& source) {
@@ -298,6 +370,22 @@ KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest&
                                            fits[k]->c * std_eff});
         }
     }
+    {
+        const auto v = shear.numbers("mu_group", "shear_stats.csv"), se = shear.numbers("mu_group_se", "shear_stats.csv");
+        std::vector<GroupPoint> pts;
+        for (std::size_t i = 0; i < phi.size(); ++i) pts.push_back({phi[i], v[i], se[i], 0.0});
+        out.viscosity_forms = fit_viscosity_forms(pts, e);
+        for (const auto& f : out.viscosity_forms) {
+            groups.columns.push_back("mu_fit_" + f.form);
+            for (std::size_t i = 0; i < phi.size(); ++i) rows[i].push_back(f.group(phi[i], e));
+        }
+    }
+    const ViscosityFormFit* chosen = nullptr;
+    for (const auto& f : out.viscosity_forms)
+        if (f.form == settings.viscosity_form) chosen = &f;
+    if (!chosen)
+        throw InputError(fmt::format("ktgf fit: unknown viscosity_form '{}'; known: {}", settings.viscosity_form,
+                                     join(ktgf::ktgf_registries().viscosity.names(), ", ")));
     for (const auto& r : rows) groups.add_row(r);
     write_csv(manifest.path("ktgf_groups.csv"), groups);
     manifest.add_file("ktgf_groups.csv", "measured KTGF groups against solid fraction, standard and fitted closures");
@@ -318,6 +406,11 @@ KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest&
 
     auto file = fitted_closure_file(out.restitution, out.pressure, out.viscosity, out.dissipation,
                                     "mlf ktgf stage: DEM cooling and Lees-Edwards shear");
+    file.names.viscosity = chosen->form;
+    file.coefficients.c_mu = chosen->c;
+    if (chosen->form == "chialvo_sundaresan") file.coefficients.phi_c = chosen->phi_c;
+    file.meta["c_mu_stderr"] = fmt::format("{:.6g}", chosen->c_se);
+    file.meta["c_mu_reduced_chi2"] = fmt::format("{:.6g}", chosen->reduced_chi2);
     if (settings.density > 0.0) {
         ktgf::KtgfFitRange range{1.0, 0.0, settings.diameter, settings.density, settings.e_input, settings.friction};
         for (const auto& c : curves) range.phi_min = std::min(range.phi_min, c.solid_fraction), range.phi_max = std::max(range.phi_max, c.solid_fraction);
@@ -327,6 +420,16 @@ KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest&
     ktgf::write_ktgf_closure_file(manifest.path(settings.out), file);
     manifest.add_file(settings.out, "fitted KTGF closure file for the TFM");
 
+    nlohmann::json forms_json = nlohmann::json::object();
+    for (const auto& f : out.viscosity_forms)
+        forms_json[f.form] = {{"c", f.c},
+                              {"stderr", finite_or_null(f.c_se)},
+                              {"phi_c", finite_or_null(f.phi_c)},
+                              {"phi_c_stderr", finite_or_null(f.phi_c_se)},
+                              {"reduced_chi2", finite_or_null(f.reduced_chi2)},
+                              {"free_parameters", f.n_free},
+                              {"n", f.n_points},
+                              {"warnings", f.warnings}};
     const RestitutionFitResult& r = out.restitution;
     nlohmann::json corr = nlohmann::json::object();
     for (std::size_t i = 0; i < r.names.size(); ++i)
@@ -343,6 +446,8 @@ KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest&
                      {"restitution_warnings", r.warnings},
                      {"c_p", prefactor_json(out.pressure)},
                      {"c_mu", prefactor_json(out.viscosity)},
+                     {"viscosity_form", settings.viscosity_form},
+                     {"viscosity_forms", forms_json},
                      {"c_gamma", prefactor_json(out.dissipation)},
                      {"closure_file", settings.out}};
     write_file_atomic(manifest.path("ktgf_fit.json"), j.dump(2) + "\n");
@@ -354,7 +459,12 @@ KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest&
     manifest.set_derived("ktgf_e_eff", r.e);
     manifest.set_derived("ktgf_e_eff_stderr", finite_or_null(r.e_se));
     manifest.set_derived("ktgf_c_p", out.pressure.c);
-    manifest.set_derived("ktgf_c_mu", out.viscosity.c);
+    manifest.set_derived("ktgf_c_mu", chosen->c);
+    manifest.set_derived("ktgf_viscosity_form", chosen->form);
+    for (const auto& f : out.viscosity_forms)
+        spdlog::info("ktgf fit: viscosity form {}: c_mu = {:.4g} +- {:.2g}{}, reduced chi2 = {:.3g}", f.form, f.c, f.c_se,
+                     std::isfinite(f.phi_c) ? fmt::format(", phi_c = {:.4f} +- {:.2g}", f.phi_c, f.phi_c_se) : std::string(),
+                     f.reduced_chi2);
     manifest.set_derived("ktgf_c_gamma", out.dissipation.c);
     return out;
 }

@@ -69,6 +69,19 @@ struct PrefactorFitResult {
 
 PrefactorFitResult fit_prefactor(const std::string& group, const std::vector<GroupPoint>& points);
 
+// The viscosity group against every shear-viscosity form of the registry
+// (closures/ktgf/ktgf_set.hpp): measured μ/(ρ_s d √Θ) = c × the form's group at e. For
+// "chialvo_sundaresan" its jamming fraction φ_c is fitted too (bounded to [max ε_s + 0.02, 0.74]);
+// for the others phi_c is NaN. Weighted by the block-average σ of each point.
+struct ViscosityFormFit {
+    std::string form;
+    double c = 1, c_se = 0, phi_c = 0, phi_c_se = 0, reduced_chi2 = 0;
+    int n_points = 0, n_free = 0;
+    std::vector<std::string> warnings;
+    double group(double phi, double e) const;  // the fitted c × form's group
+};
+std::vector<ViscosityFormFit> fit_viscosity_forms(const std::vector<GroupPoint>& points, double e);
+
 // The closure file of a fit: standard model names, e = e_eff, c_p, c_mu, c_gamma (the others 1),
 // and the standard errors and quality figures in [ktgf.meta].
 ktgf::KtgfClosureFile fitted_closure_file(const RestitutionFitResult& e_fit, const PrefactorFitResult& p_fit,
@@ -88,12 +101,14 @@ struct KtgfFitSettings {
     double diameter = 0.0;   // m, of the cooling curves
     double density = 0.0;    // kg/m³ of the particles (recorded in [ktgf.fitted_for]; 0: no record)
     double friction = 0.0;   // their Coulomb μ (recorded in [ktgf.fitted_for])
+    std::string viscosity_form = "gidaspow";  // the closure file's viscosity (fit_viscosity_forms)
     std::string out = "closures.toml";
 };
 
 struct KtgfFitStageResult {
     RestitutionFitResult restitution;
-    PrefactorFitResult pressure, viscosity, dissipation;
+    PrefactorFitResult pressure, viscosity, dissipation;  // viscosity: against Gidaspow's
+    std::vector<ViscosityFormFit> viscosity_forms;        // every form; the closure file uses settings' one
 };
 
 KtgfFitStageResult run_ktgf_fit_stage(const KtgfFitSettings& settings, Manifest& manifest);

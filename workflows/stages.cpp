@@ -37,6 +37,7 @@ void run_ktgf_stage(const CaseTable& t, Manifest& m) {
     f.diameter = s.material.diameter;
     f.density = s.material.density;
     f.friction = s.material.friction;
+    f.viscosity_form = s.viscosity_form;
     f.out = s.out;
     fitting::run_ktgf_fit_stage(f, m);
     for (const auto& png : run_plot_script("ktgf_closures.py", {m.run_dir().string()}))

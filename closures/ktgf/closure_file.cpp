@@ -87,10 +87,11 @@ struct Reader {
     }
 
     void coefficients(const toml::table& t, KtgfCoefficients& c) const {
-        const std::vector<std::string> known{"e", "c_p", "c_mu", "c_lambda", "c_kappa", "c_gamma"};
+        const std::vector<std::string> known{"e", "c_p", "c_mu", "c_lambda", "c_kappa", "c_gamma", "phi_c"};
         for (const auto& [k, node] : t) {
             const std::string key(k.str());
             double* target = key == "e"          ? &c.e
+                             : key == "phi_c"    ? &c.phi_c
                              : key == "c_p"      ? &c.c_p
                              : key == "c_mu"     ? &c.c_mu
                              : key == "c_lambda" ? &c.c_lambda
@@ -101,7 +102,8 @@ struct Reader {
             *target = real(node, key);
         }
         check_ktgf_coefficients(c, source + ": [ktgf.coefficients]");
-        require(t, known, "ktgf.coefficients", "a closure file names every coefficient; 1 is the theory's prefactor");
+        require(t, {"e", "c_p", "c_mu", "c_lambda", "c_kappa", "c_gamma"}, "ktgf.coefficients",
+                "a closure file names every coefficient; 1 is the theory's prefactor");
     }
 
     void meta(const toml::table& t, std::map<std::string, std::string>& out) const {
@@ -151,6 +153,9 @@ struct Reader {
         }
         require(*t, {"rdf", "viscosity", "conductivity", "dissipation", "friction", "coefficients"}, "ktgf",
                 "a closure file names the model of every quantity and its [ktgf.coefficients]");
+        if (out.names.viscosity == "chialvo_sundaresan")
+            require(*(*t)["coefficients"].as_table(), {"phi_c"}, "ktgf.coefficients",
+                    "the chialvo_sundaresan viscosity needs its jamming fraction");
         return out;
     }
 };
@@ -168,6 +173,7 @@ std::string to_toml(const KtgfClosureFile& f) {
     s += fmt::format("e = {:.17g}\nc_p = {:.17g}\nc_mu = {:.17g}\nc_lambda = {:.17g}\nc_kappa = {:.17g}\n"
                      "c_gamma = {:.17g}\n",
                      c.e, c.c_p, c.c_mu, c.c_lambda, c.c_kappa, c.c_gamma);
+    if (f.names.viscosity == "chialvo_sundaresan") s += fmt::format("phi_c = {:.17g}\n", c.phi_c);
     if (f.fitted_for) {
         const KtgfFitRange& r = *f.fitted_for;
         s += fmt::format("\n[ktgf.fitted_for]\nphi_min = {:.17g}\nphi_max = {:.17g}\ndiameter = {:.17g}\n"

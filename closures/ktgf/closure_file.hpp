@@ -17,6 +17,7 @@
 //   c_lambda = 1.0
 //   c_kappa = 1.0
 //   c_gamma = 1.0
+//   phi_c = 0.6                      # viscosity = "chialvo_sundaresan" only: its jamming fraction
 //   [ktgf.fitted_for]                # optional: what a fit was made for (written by the fit)
 //   phi_min = 0.1                    # solids-fraction range of the DEM scenes fitted
 //   phi_max = 0.4

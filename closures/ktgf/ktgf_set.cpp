@@ -24,6 +24,8 @@ void register_builtin_ktgf_models(KtgfRegistries& r) {
     r.rdf.add(model_info<LunSavage>(), [] { return RdfVariant{LunSavage{}}; });
     r.viscosity.add(model_info<ShearViscosityGidaspow>(), [] { return ViscosityVariant{ShearViscosityGidaspow{}}; });
     r.viscosity.add(model_info<ShearViscosityKuipers>(), [] { return ViscosityVariant{ShearViscosityKuipers{}}; });
+    r.viscosity.add(model_info<ShearViscosityChialvoSundaresan>(),
+                    [] { return ViscosityVariant{ShearViscosityChialvoSundaresan{}}; });
     r.conductivity.add(model_info<ConductivityGidaspow>(), [] { return ConductivityVariant{ConductivityGidaspow{}}; });
     r.conductivity.add(model_info<ConductivityKuipers>(), [] { return ConductivityVariant{ConductivityKuipers{}}; });
     r.dissipation.add(model_info<DissipationLun>(), [] { return DissipationVariant{DissipationLun{}}; });
@@ -51,6 +53,8 @@ void check_ktgf_coefficients(const KtgfCoefficients& c, const std::string& where
     for (const auto& [name, value] : prefactors)
         if (!(std::isfinite(value) && value > 0.0))
             throw InputError(fmt::format("{}: prefactor {} = {} must be a finite number > 0", where, name, value));
+    if (!(c.phi_c > 0.0 && c.phi_c <= 0.74))
+        throw InputError(fmt::format("{}: jamming fraction phi_c = {} must lie in (0, 0.74]", where, c.phi_c));
 }
 
 KtgfSet make_ktgf_set(const KtgfModelNames& names, const KtgfCoefficients& coefficients) {
@@ -63,6 +67,7 @@ KtgfSet make_ktgf_set(const KtgfModelNames& names, const KtgfCoefficients& coeff
                 r.dissipation.create(names.dissipation),
                 r.friction.create(names.friction),
                 {}, {}, {}, {}, false, coefficients};
+    if (auto* cs = std::get_if<ShearViscosityChialvoSundaresan>(&set.viscosity)) cs->phi_c = coefficients.phi_c;
     return set;
 }
 

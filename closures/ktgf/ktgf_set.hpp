@@ -21,6 +21,7 @@
 #include "closures/ktgf/gas_particle.hpp"
 #include "closures/ktgf/johnson_jackson_wall.hpp"
 #include "closures/ktgf/solids_pressure_lun.hpp"
+#include "closures/ktgf/shear_viscosity_chialvo_sundaresan.hpp"
 #include "closures/ktgf/shear_viscosity_gidaspow.hpp"
 #include "closures/ktgf/shear_viscosity_kuipers.hpp"
 #include "core/registry.hpp"
@@ -28,7 +29,7 @@
 namespace mlf::ktgf {
 
 using RdfVariant = std::variant<CarnahanStarling, MaAhmadi, LunSavage>;
-using ViscosityVariant = std::variant<ShearViscosityGidaspow, ShearViscosityKuipers>;
+using ViscosityVariant = std::variant<ShearViscosityGidaspow, ShearViscosityKuipers, ShearViscosityChialvoSundaresan>;
 using ConductivityVariant = std::variant<ConductivityGidaspow, ConductivityKuipers>;
 using DissipationVariant = std::variant<DissipationLun, DissipationJenkinsSavage>;
 using FrictionVariant = std::variant<FrictionSchaeffer, FrictionJohnsonJackson, FrictionNone>;
@@ -41,6 +42,7 @@ struct KtgfCoefficients {
     double c_lambda = 1.0;   // bulk viscosity
     double c_kappa = 1.0;    // granular conductivity
     double c_gamma = 1.0;    // collisional dissipation
+    double phi_c = 0.636;    // jamming fraction of the "chialvo_sundaresan" viscosity, (0, 0.74]
 };
 
 // The model names a case or closure file chooses (defaults: the MFiX/Gidaspow set).

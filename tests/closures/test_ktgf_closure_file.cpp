@@ -83,6 +83,23 @@ TEST(KtgfClosureFile, MissingEntriesAreNamed) {
     EXPECT_NE(error_of("").find("missing table [ktgf]"), std::string::npos);
 }
 
+// The chialvo_sundaresan viscosity carries its jamming fraction in the coefficients.
+TEST(KtgfClosureFile, ChialvoSundaresanViscosityNeedsItsJammingFraction) {
+    std::string text = complete();
+    text.replace(text.find("\"gidaspow\""), 10, "\"chialvo_sundaresan\"");
+    EXPECT_NE(error_of(text).find("[ktgf.coefficients] lacks phi_c"), std::string::npos) << error_of(text);
+    text.replace(text.find("c_gamma = 1\n"), 12, "c_gamma = 1\nphi_c = 0.61\n");
+    const KtgfSet set = make_ktgf_set(parse_ktgf_closure_file(text, "fit.toml"));
+    ASSERT_TRUE(std::holds_alternative<ShearViscosityChialvoSundaresan>(set.viscosity));
+    EXPECT_EQ(std::get<ShearViscosityChialvoSundaresan>(set.viscosity).phi_c, 0.61);
+    text.replace(text.find("phi_c = 0.61"), 12, "phi_c = 0.90");
+    EXPECT_NE(error_of(text).find("phi_c = 0.9 must lie in (0, 0.74]"), std::string::npos) << error_of(text);
+    KtgfClosureFile f = parse_ktgf_closure_file(complete(), "fit.toml");
+    f.names.viscosity = "chialvo_sundaresan";
+    f.coefficients.phi_c = 0.605;
+    EXPECT_EQ(parse_ktgf_closure_file(to_toml(f), "back.toml").coefficients.phi_c, 0.605);
+}
+
 TEST(KtgfClosureFile, StrictReadingNamesLineAndKey) {
     const std::string unknown = error_of("[ktgf]\nrdf = \"carnahan_starling\"\n[ktgf.coefficients]\nc_mux = 1.0\n");
     EXPECT_NE(unknown.find("fit.toml:4"), std::string::npos) << unknown;

@@ -144,3 +144,46 @@ TEST(RestitutionFit, RealCoolingCurves) {
     EXPECT_NEAR(r.e, e_b, 0.01);
     EXPECT_LT(r.rms_rel_error, 0.05);
 }
+
+// The viscosity group of the quickstart's KTGF stage (Lees–Edwards shear of 500 frictional
+// spheres, e = 0.97, μ = 0.1; mean ± block-average σ of μ/(ρ_s d √Θ)), fitted by every viscosity
+// form at e_eff = 0.859. A constant prefactor on Gidaspow's form leaves the dense branch (the
+// measured group rises from 0.975 to 1.22 times it between ε_s = 0.1 and 0.4: χ²_red 19.6);
+// Chialvo & Sundaresan's form, whose g diverges at a fitted jamming fraction, follows the dense
+// branch (χ²_red 11.7; residuals +3.9, −2.5, −1.2, +0.6σ against Gidaspow's +5.8, +0.1, −2.2,
+// −4.6σ: what is left is the dilute point, which lies below both forms) and must find a
+// jamming fraction of frictional spheres: between random loose packing (0.55) and random close
+// packing (0.64) within its standard error (fitted 0.62 ± 0.02).
+TEST(ViscosityForms, ChialvoSundaresanFollowsTheDenseBranch) {
+    const std::vector<GroupPoint> pts = {
+        {0.1, 0.1165, 0.0024, 0}, {0.2, 0.2069, 0.0032, 0}, {0.3, 0.4107, 0.0060, 0}, {0.4, 0.9441, 0.0223, 0}};
+    const auto fits = fit_viscosity_forms(pts, 0.859);
+    const ViscosityFormFit *gid = nullptr, *cs = nullptr;
+    for (const auto& f : fits) {
+        std::printf("viscosity form %s: c = %.4f +- %.4f, phi_c = %.4f +- %.4f, reduced chi2 = %.3f\n", f.form.c_str(),
+                    f.c, f.c_se, f.phi_c, f.phi_c_se, f.reduced_chi2);
+        if (f.form == "gidaspow") gid = &f;
+        if (f.form == "chialvo_sundaresan") cs = &f;
+    }
+    ASSERT_TRUE(gid && cs);
+    EXPECT_GT(gid->reduced_chi2, 4.0);
+    EXPECT_LT(cs->reduced_chi2, gid->reduced_chi2 / 1.5);
+    EXPECT_GT(cs->phi_c + cs->phi_c_se, 0.55);
+    EXPECT_LT(cs->phi_c - cs->phi_c_se, 0.64);
+}
+
+// Garzó–Dufty's viscosity at e = 1 is the elastic Enskog viscosity
+// η₀[1/g + (16/5)ε + (64/25)(1 + 12/π)ε² g], η₀ = (5√π/96)ρ d √Θ; far from jamming Chialvo &
+// Sundaresan's g is the set's g₀.
+TEST(ViscosityForms, ChialvoSundaresanIsEnskogForElasticSpheres) {
+    for (double eps : {0.05, 0.2, 0.4}) {
+        const double g = ktgf::CarnahanStarling{}.g0(eps);
+        const double eta0 = 5.0 * std::sqrt(M_PI) / 96.0;
+        const double enskog = eta0 * (1.0 / g + 3.2 * eps + 64.0 / 25.0 * (1.0 + 12.0 / M_PI) * eps * eps * g);
+        EXPECT_NEAR(ktgf::chialvo_sundaresan_viscosity(eps, g, 1.0, 1.0, 1.0, 1.0, 1e9), enskog, 1e-12 * enskog);
+    }
+    // The jamming term: g = g₀ + 0.58 ε²/(φ_c − ε)^{3/2}.
+    const double eps = 0.4, g0 = ktgf::CarnahanStarling{}.g0(eps), g = g0 + 0.58 * 0.16 / std::pow(0.2, 1.5);
+    EXPECT_NEAR(ktgf::chialvo_sundaresan_viscosity(eps, g0, 1.0, 1.0, 1.0, 1.0, 0.6),
+                ktgf::chialvo_sundaresan_viscosity(eps, g, 1.0, 1.0, 1.0, 1.0, 1e9), 1e-12);
+}
