@@ -16,3 +16,9 @@ mlf_add_test(test_tfm_robustness SOURCES test_tfm_robustness.cpp DEPENDS mlf::tf
 mlf_add_test(test_tfm_robustness_long SOURCES test_tfm_robustness_long.cpp DEPENDS mlf::tfm LABELS long TIMEOUT 1200)
 # A closure file's fit range and particles against the TFM scene that loads it.
 mlf_add_test(test_tfm_closure_range SOURCES test_tfm_closure_range.cpp DEPENDS mlf::tfm LABELS unit TIMEOUT 60)
+# A closure file lacking a coefficient: exit status 2 naming it, and no output.
+add_test(NAME tfm_run_closure_missing_coefficient_exits_2
+         COMMAND sh -c "out=$(\"$1\" run tests/tfm/bad_closure_case.toml --out \"$2\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'lacks c_kappa' && test ! -e \"$2/series.csv\"" sh
+                 $<TARGET_FILE:mlf> ${CMAKE_CURRENT_BINARY_DIR}/bad_closure_run
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(tfm_run_closure_missing_coefficient_exits_2 PROPERTIES LABELS unit TIMEOUT 60)
