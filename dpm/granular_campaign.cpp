@@ -1,5 +1,6 @@
 #include "dpm/granular_campaign.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -7,11 +8,13 @@
 
 #include "closures/ktgf/dissipation_lun.hpp"
 #include "closures/ktgf/g0_carnahan_starling.hpp"
+#include "closures/ktgf/ktgf_set.hpp"
 #include "core/case_binding.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "core/strings.hpp"
 #include "dpm/contact/families.hpp"
 
 namespace mlf::dpm {
@@ -56,6 +59,10 @@ const TableBinding<GranularCampaignSettings>& ktgf_binding() {
         t.key("shear_warmup_collisions", &S::shear_warmup, "collisions per particle before averaging").min(0.0);
         t.key("shear_average_collisions", &S::shear_average, "collisions per particle averaged").min(1.0);
         t.key("blocks", &S::blocks, "blocks of the block averages").min(2).max(1000);
+        t.key("viscosity_form", &S::viscosity_form,
+              "shear-viscosity form of the closure file (fitted: its prefactor, and for chialvo_sundaresan its jamming "
+              "fraction)")
+            .choices(ktgf::ktgf_registries().viscosity.names());
         t.key("out", &S::out, "closure file, relative to the stage folder");
         auto& d = t.table("shear_domain", "boundaries of the simple shear scenes (gradient z, flow x)");
         const auto& names = boundary_names();

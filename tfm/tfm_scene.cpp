@@ -1,9 +1,11 @@
 #include "tfm/tfm_scene.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "closures/ktgf/closure_file.hpp"
 #include "core/atomic_file.hpp"
@@ -62,6 +64,8 @@ const TableBinding<TfmScene>& tfm_binding() {
               "is that moment (default: a uniform bed of bed_height and eps_bed)");
         t.key("end_time", &TfmScene::end_time, "simulated time").units("s").min(0.0, false);
         t.key("output_interval", &TfmScene::output_interval, "time between samples and field steps").units("s").min(0.0, false);
+        t.key("average_start", &TfmScene::average_start, "start of the time averages of averages.h5 (eps_s, Theta)")
+            .units("s").min(0.0);
         t.key("fields", &TfmScene::write_fields, "write fields.h5/.xmf");
         t.renamed("rho_g", "gas_density").renamed("mu_g", "gas_viscosity").renamed("rho_s", "density");
         t.renamed("d", "diameter").renamed("eps_bed", "packing");
@@ -86,8 +90,13 @@ const TableBinding<TfmScene>& tfm_binding() {
     return binding;
 }
 
-ktgf::KtgfSet ktgf_set(const TfmScene& sc) {
-    if (!sc.closures.empty()) return ktgf::make_ktgf_set(ktgf::read_ktgf_closure_file(sc.closures));
+ktgf::KtgfSet ktgf_set(TfmScene& sc) {
+    if (!sc.closures.empty()) {
+        const ktgf::KtgfClosureFile file = ktgf::read_ktgf_closure_file(sc.closures);
+        sc.closure_fit = file.fitted_for;
+        sc.closure_source = sc.closures;
+        return ktgf::make_ktgf_set(file);
+    }
     ktgf::KtgfCoefficients c;
     c.e = sc.restitution;
     ktgf::KtgfSet set = ktgf::make_ktgf_set(sc.ktgf_names, c);
@@ -110,6 +119,9 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     s.bc.face(2, 1).kind = grid::BoundaryKind::PressureOutlet;
     s.ktgf = ktgf_set(sc);
     s.numerics.dt_initial = std::min(s.numerics.dt_initial, s.numerics.dt_max);
+    if (sc.average_start >= sc.end_time)
+        throw InputError(fmt::format("[{}] average_start = {} s is not before end_time = {} s", t.path(), sc.average_start,
+                                     sc.end_time));
     validate(s);
     make_drag_law(s.drag);  // unknown names fail here, before any work
     return sc;
@@ -144,6 +156,62 @@ void write_fields(FieldSeriesWriter& w, const TfmSolver& solver) {
 }
 }  // namespace
 
+namespace {
+// Warnings about closures fitted for something else than what the TFM meets: other particles
+// (at the start), solids fractions outside the fitted range (once, when first seen, and a summary
+// with the extremes at the end).
+class ClosureRangeCheck {
+public:
+    ClosureRangeCheck(const TfmScene& sc, Manifest& m) : sc_(sc), m_(m) {
+        if (!sc.closure_fit) return;
+        const auto& f = *sc.closure_fit;
+        const auto& ph = sc.settings.phases;
+        auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6 * std::abs(b); };
+        if (differs(ph.d, f.diameter) || differs(ph.rho_s, f.density))
+            m_.add_warning(fmt::format("tfm: the closure file {} was fitted for particles of d = {:.4g} m, rho = {:.5g} kg/m^3 "
+                             "(e = {:.4g}, friction = {:.4g}); the scene's particles are d = {:.4g} m, "
+                             "rho = {:.5g} kg/m^3",
+                             sc.closure_source, f.diameter, f.density, f.e, f.friction, ph.d, ph.rho_s));
+    }
+    void sample(const grid::CellField& eps_s) {
+        if (!sc_.closure_fit) return;
+        const auto& f = *sc_.closure_fit;
+        for (std::size_t c = 0; c < eps_s.data.size(); ++c) {
+            const double e = eps_s[c];
+            if (e < 1e-3) continue;  // cells without solids: no closure is used there
+            ++cells_;
+            if (e <= f.phi_max && e >= f.phi_min) continue;
+            ++outside_;
+            hi_ = std::max(hi_, e), lo_ = std::min(lo_, e);
+            if (!told_) {
+                told_ = true;
+                spdlog::warn("tfm: solids fraction {:.3g} lies outside the range {:.3g}-{:.3g} the closures of {} were "
+                             "fitted over (reported once; the summary is in the manifest)",
+                             e, f.phi_min, f.phi_max, sc_.closure_source);
+            }
+        }
+    }
+    void finish() {
+        if (!sc_.closure_fit || outside_ == 0) return;
+        const auto& f = *sc_.closure_fit;
+        std::string seen;
+        if (hi_ > f.phi_max) seen += fmt::format("up to {:.3g}", hi_);
+        if (lo_ < f.phi_min) seen += fmt::format("{}down to {:.3g}", seen.empty() ? "" : " and ", lo_);
+        m_.add_warning(fmt::format("tfm: the closures of {} were fitted over solids fractions {:.3g}-{:.3g}; the TFM's "
+                                   "solids fraction went {} ({:.1f}% of the cell samples holding solids lie outside)",
+                                   sc_.closure_source, f.phi_min, f.phi_max, seen,
+                                   100.0 * static_cast<double>(outside_) / static_cast<double>(cells_)));
+    }
+
+private:
+    const TfmScene& sc_;
+    Manifest& m_;
+    bool told_ = false;
+    long cells_ = 0, outside_ = 0;
+    double hi_ = 0.0, lo_ = 1.0;
+};
+}  // namespace
+
 TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out, Manifest& m) {
     std::filesystem::create_directories(out);
     TfmSolver solver(sc.settings);
@@ -164,7 +232,11 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
     TfmRunResult r;
     const auto& g = sc.settings.grid;
     double prev_z = 0, prev_t = 0;
+    std::vector<double> eps_sum(g.cell_count(), 0.0), theta_sum(g.cell_count(), 0.0);
+    long average_samples = 0;
+    ClosureRangeCheck range_check(sc, m);
     auto record = [&] {
+        range_check.sample(solver.state().eps_s);
         const auto& eps_s = solver.state().eps_s;
         grid::CellField porosity(g, 1.0);
         double solids = 0.0, moment = 0.0;
@@ -190,6 +262,11 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
         r.bubble_diameter = big.diameter;
         r.bubble_z = big.z;
         if (fields) write_fields(*fields, solver);
+        if (solver.state().time >= sc.average_start - 1e-12) {
+            for (std::size_t c = 0; c < g.cell_count(); ++c)
+                eps_sum[c] += solver.state().eps_s[c], theta_sum[c] += solver.state().theta[c];
+            ++average_samples;
+        }
     };
     record();
     const auto t0 = std::chrono::steady_clock::now();
@@ -199,12 +276,28 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
         record();
     }
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    range_check.finish();
     r.steps = solver.stats().steps;
     r.rejected = solver.stats().rejected;
     r.cell_steps_per_s = r.steps * static_cast<double>(g.cell_count()) / std::max(r.wall_seconds, 1e-9);
     write_file_atomic(out / "series.csv", series);
     m.add_file(std::filesystem::relative(out / "series.csv", m.run_dir()).string(), "tfm time series (bubble, pressure drop, mass)");
     if (fields) m.add_file(std::filesystem::relative(fields->xmf_path(), m.run_dir()).string(), "tfm fields (XDMF)");
+    if (average_samples > 0) {
+        for (std::size_t c = 0; c < g.cell_count(); ++c) eps_sum[c] /= average_samples, theta_sum[c] /= average_samples;
+        std::filesystem::remove(out / "averages.h5");
+        FieldSeriesWriter w(out, xdmf_grid(g), "averages");
+        w.write_step(sc.end_time, CellFields{{"eps_s_mean", {eps_sum, 1, "1"}}, {"theta_mean", {theta_sum, 1, "m^2/s^2"}}});
+        m.add_file(std::filesystem::relative(w.xmf_path(), m.run_dir()).string(),
+                   "tfm time-averaged fields (eps_s_mean, theta_mean) (XDMF)");
+    }
+    const nlohmann::json theta = {
+        {"definition", "granular temperature Theta = (1/3)<c.c> of the solids phase per cell (translational, per "
+                       "degree of freedom) = the DPM's ensemble theta_e"},
+        {"units", "m^2/s^2"},
+        {"snapshots", {{"file", "fields.h5"}, {"dataset", "theta"}, {"interval_s", sc.output_interval}}},
+        {"time_average", {{"file", "averages.h5"}, {"dataset", "theta_mean"}, {"window_s", {sc.average_start, sc.end_time}},
+                          {"sample_interval_s", sc.output_interval}, {"samples", average_samples}}}};
     nlohmann::json limited_by = nlohmann::json::object();
     for (std::size_t l = 0; l < kDtLimitCount; ++l)
         if (solver.stats().limited_by[l] > 0) limited_by[to_string(static_cast<DtLimit>(l))] = solver.stats().limited_by[l];
@@ -213,7 +306,8 @@ TfmRunResult run_tfm_scene(const TfmScene& sc, const std::filesystem::path& out,
                           {"dt_limited_by", limited_by},
                           {"cell_steps_per_s", r.cell_steps_per_s}, {"bubble_diameter_m", r.bubble_diameter},
                           {"bubble_z_m", r.bubble_z}, {"rise_velocity_m_s", r.rise_velocity},
-                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}, {"initial_state", start}});
+                          {"cells", g.cell_count()}, {"dx_m", g.h(0)}, {"dz_m", g.h(2)}, {"initial_state", start},
+                          {"theta", theta}});
     m.add_wall_time("tfm", r.wall_seconds);
     return r;
 }
