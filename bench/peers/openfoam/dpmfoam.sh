@@ -36,7 +36,7 @@ DPMFoam > log.DPMFoam 2>&1
 stop=$(date +%s.%N)
 of_cpu=$(grep "^ExecutionTime" log.DPMFoam | tail -1 | awk '{print $3}')
 # mlf's twin, to the same time, series every WRITE seconds.
-sed -e "s/^end_time = .*/end_time = $end/" -e "s/^interval = .*/interval = $write/" \
+sed -e "s/^end_time = .*/end_time = $end/" -e "s/^output_interval = .*/output_interval = $write/" \
     "$root/cases/dpm_openfoam_goldschmidt.toml" > "$out/mlf_twin.toml"
 mstart=$(date +%s.%N)
 (cd "$root" && /usr/bin/time -f "%U %S" -o "$out/mlf_cpu.txt" "$mlf" run "$out/mlf_twin.toml" --out "$out/mlf" \
