@@ -204,7 +204,7 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
         if (!d.table_list("species").empty()) {
             const CaseTable& sp = d.table_list("species").front();
             particles = fmt::format("{} spheres of {:.3g} mm, {:.0f} kg/m³", num(at_path(dpm, {"derived", "dpm", "particles"}), 1.0, "{:.0f}"),
-                                    1e3 * sp.real("d"), sp.real("rho"));
+                                    1e3 * sp.real("diameter"), sp.real("density"));
         }
         std::string jets;
         for (const auto& j : d.table_list("jets"))
@@ -217,7 +217,7 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
         t += fmt::format("Scene: {} in a {:.3g} x {:.3g} x {:.3g} mm bed ({} x {} x {} gas cells), gas {:.3g} kg/m³, {:.3g} Pa s at "
                          "{:.3g} m/s; {}{}; {:.3g} s simulated after the jet opens.\n",
                          particles, 1e3 * box[0], 1e3 * box[1], 1e3 * box[2], d.integers("cells")[0], d.integers("cells")[1],
-                         d.integers("cells")[2], d.table("gas").real("rho"), d.table("gas").real("mu"),
+                         d.integers("cells")[2], d.table("gas").real("gas_density"), d.table("gas").real("gas_viscosity"),
                          d.table("gas").real("background_velocity"), jets.empty() ? "no jet" : jets, opening, d.real("end_time"));
     }
     // Each level's headline numbers.
@@ -321,7 +321,7 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
         for (const char* key : {"shear_fractions", "cooling_fractions"})
             for (const auto& x : at_path(ktgf, {"case", key}))
                 if (x.is_number()) phi_fit = std::max(phi_fit, x.get<double>());
-        const double phi_bed = c.root.table("tfm").has("eps_bed") ? c.root.table("tfm").real("eps_bed") : 0.0;
+        const double phi_bed = c.root.table("tfm").has("packing") ? c.root.table("tfm").real("packing") : 0.0;
         if (phi_fit > 0 && phi_bed > phi_fit + 1e-9)
             anomalies.push_back(fmt::format("the KTGF closures were fitted over solids fractions up to {:.2g} ([ktgf] shear_fractions, "
                                             "cooling_fractions); the TFM's bed is at {:.2g}, so the fitted prefactors are used "

@@ -107,7 +107,7 @@ box = [0.04, 0.01, 0.12]
 cells = [4, 1, 12]
 end_time = 0.2
 [[dpm.species]]
-d = 2.5e-3
+diameter = 2.5e-3
 bed_height = 0.03
 [tfm]
 )";
