@@ -286,9 +286,12 @@ ReportSection findings_section(const Case& c, const std::vector<StageOutcome>& o
         total += o.cached ? 0.0 : o.wall_s;
         walls.push_back(fmt::format("{} {:.1f} s{}", o.stage, w, o.cached ? " (cached)" : ""));
     }
-    if (derived.contains("lbm_sizing_pass"))
-        walls.insert(walls.begin(), fmt::format("sizing pass {:.1f} s", derived["lbm_sizing_pass"].value("wall_s", 0.0)));
-    t += fmt::format("Wall time: {}; {:.1f} s in the stages of this run.\n", join(walls, ", "), total);
+    if (derived.contains("lbm_sizing_pass")) {
+        const double w = derived["lbm_sizing_pass"].value("wall_s", 0.0);
+        walls.insert(walls.begin(), fmt::format("sizing pass {:.1f} s", w));
+        total += w;
+    }
+    t += fmt::format("Wall time: {}; {:.1f} s computed in this run (cached stages not counted).\n", join(walls, ", "), total);
     // Anomalies.
     std::vector<std::string> anomalies;
     for (const auto& w : manifest.json()["warnings"]) {
