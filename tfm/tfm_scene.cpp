@@ -61,7 +61,8 @@ const TableBinding<TfmScene>& tfm_binding() {
         t.key("implicit_drag", numerics(&Numerics::implicit_drag), "coupled implicit drag (false: explicit)");
         t.key("initial_state", &TfmScene::initial_state,
               "start from a DPM bed at the moment its jet opens: the DPM's jet_state.h5 (\"@dpm\" in a pipeline); TFM time 0 "
-              "is that moment (default: a uniform bed of bed_height and eps_bed)");
+              "is that moment (default: a uniform bed of bed_height and packing)")
+            .optional();
         t.key("end_time", &TfmScene::end_time, "simulated time").units("s").min(0.0, false);
         t.key("output_interval", &TfmScene::output_interval, "time between samples and field steps").units("s").min(0.0, false);
         t.key("average_start", &TfmScene::average_start, "start of the time averages of averages.h5 (eps_s, Theta)")

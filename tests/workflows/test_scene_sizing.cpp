@@ -123,6 +123,6 @@ bed_height = 0.03
                                     "own.toml", mlf::case_schema());
     mlf::size_scenes(own, m);
     EXPECT_FALSE(own.root.table("dpm").boolean("jet_after_settling"));
-    EXPECT_TRUE(own.root.table("tfm").string("initial_state").empty());
+    EXPECT_FALSE(own.root.table("tfm").has("initial_state"));
 }
 #endif
