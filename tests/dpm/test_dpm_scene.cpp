@@ -178,5 +178,22 @@ TEST(DpmScene, ResumeFromTheCheckpointGivesTheSameAnswer) {
     EXPECT_EQ(by_id(a, "/" + a.list("/").back()), by_id(b, "/step_000000"));
     next.species[0].count = 601;
     EXPECT_THROW(run_dpm_scene(next, root / "next2", m3, false), InputError);
+    // A checkpoint whose particle positions changed after it was written is refused, naming it.
+    std::filesystem::copy(root / "full", root / "damaged", std::filesystem::copy_options::recursive);
+    {
+        Hdf5File f = Hdf5File::open_read_write(root / "damaged" / "checkpoint.h5");
+        auto x = f.read_reals("/dem/particles/x").values;
+        x[0] += 1e-4;
+        f.remove("/dem/particles/x");
+        f.write("/dem/particles/x", std::span<const double>(x), Shape{x.size()}, "1");
+    }
+    Manifest m4(root / "damaged");
+    try {
+        run_dpm_scene(s, root / "damaged", m4, true);
+        ADD_FAILURE() << "a damaged checkpoint resumed";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find((root / "damaged" / "checkpoint.h5").string() + ": damaged"),
+                  std::string::npos) << e.what();
+    }
     std::filesystem::remove_all(root);
 }
