@@ -62,11 +62,8 @@ void place_particles(const DpmScene& s, DemSystem& dem) {
     const double pitch = s.fill_spacing * d_max;
     long n[3];
     for (int a = 0; a < 3; ++a) n[a] = static_cast<long>(std::floor(s.box[a] / pitch));
+    check_lattice_fits(s);
     const long total = s.particle_count();
-    if (n[0] * n[1] * n[2] < total)
-        throw InputError(fmt::format("[dpm] {} particles do not fit in the box at a lattice pitch of {:.4g} m (room "
-                                     "for {}); lower the count or fill_spacing, or enlarge the box",
-                                     total, pitch, n[0] * n[1] * n[2]));
     std::vector<int> kind;
     for (std::size_t k = 0; k < s.species.size(); ++k) kind.insert(kind.end(), s.species[k].count, static_cast<int>(k));
     std::mt19937_64 rng(s.seed);

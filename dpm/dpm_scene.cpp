@@ -189,8 +189,21 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
         if (jet.centre_a - 0.5 * jet.width < -1e-12 || jet.centre_a + 0.5 * jet.width > s.box[0] + 1e-12)
             throw InputError(fmt::format("[{}.jets] jet at x = {} m, width {} m leaves the distributor [0, {}] m",
                                          t.path(), jet.centre_a, jet.width, s.box[0]));
+    if (s.initial_state.empty()) check_lattice_fits(s);
     make_drag_law(s.drag);
     return s;
+}
+
+void check_lattice_fits(const DpmScene& s) {
+    double d_max = 0.0;
+    for (const auto& sp : s.species) d_max = std::max(d_max, sp.diameter);
+    const double pitch = s.fill_spacing * d_max;
+    long room = 1;
+    for (int a = 0; a < 3; ++a) room *= static_cast<long>(std::floor(s.box[a] / pitch));
+    if (room < s.particle_count())
+        throw InputError(fmt::format("[dpm] {} particles do not fit in the box at a lattice pitch of {:.4g} m (room "
+                                     "for {}); lower the count, bed_height or fill_spacing, or enlarge the box",
+                                     s.particle_count(), pitch, room));
 }
 
 namespace {

@@ -89,6 +89,9 @@ void add_dpm_schema(CaseSchema& schema);
 // Resolves and checks a scene (InputError naming the key); the drag law is resolved here once.
 DpmScene dpm_scene_from_case(const CaseTable& t);
 
+// Throws InputError when the species do not fit the box's initial lattice (pitch fill_spacing · d_max).
+void check_lattice_fits(const DpmScene& scene);
+
 // A-priori (φ, Re) range the particles of a scene will visit, to size an LBM drag campaign:
 //   φ_max = min(0.64, packing + 0.03): the settled bed, plus the local compaction the volume
 //           weighting sees in the densest cells (random close packing caps it);

@@ -63,11 +63,15 @@ const TableBinding<TfmScene>& tfm_binding() {
         t.renamed("d", "diameter").renamed("eps_bed", "packing");
         auto& k = t.table("ktgf", "KTGF closure set (mlf tfm closures)");
         auto& n = k.within(&TfmScene::ktgf_names);
-        n.key("rdf", &ktgf::KtgfModelNames::rdf, "radial distribution function");
-        n.key("viscosity", &ktgf::KtgfModelNames::viscosity, "shear viscosity");
-        n.key("conductivity", &ktgf::KtgfModelNames::conductivity, "granular conductivity");
-        n.key("dissipation", &ktgf::KtgfModelNames::dissipation, "collisional dissipation");
-        n.key("frictional_stress", &ktgf::KtgfModelNames::friction, "frictional stress model");
+        const auto& models = ktgf::ktgf_registries();
+        n.key("rdf", &ktgf::KtgfModelNames::rdf, "radial distribution function").choices(models.rdf.names());
+        n.key("viscosity", &ktgf::KtgfModelNames::viscosity, "shear viscosity").choices(models.viscosity.names());
+        n.key("conductivity", &ktgf::KtgfModelNames::conductivity, "granular conductivity")
+            .choices(models.conductivity.names());
+        n.key("dissipation", &ktgf::KtgfModelNames::dissipation, "collisional dissipation")
+            .choices(models.dissipation.names());
+        n.key("frictional_stress", &ktgf::KtgfModelNames::friction, "frictional stress model")
+            .choices(models.friction.names());
         k.renamed("friction", "frictional_stress");
         k.key("e", &TfmScene::restitution, "restitution coefficient").min(0.0, false).max(1.0);
         k.key("slip_production", &TfmScene::slip_production, "Koch-Sangani slip production");
@@ -106,6 +110,9 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     s.bc.face(2, 1).kind = grid::BoundaryKind::PressureOutlet;
     s.ktgf = ktgf_set(sc);
     s.numerics.dt_initial = std::min(s.numerics.dt_initial, s.numerics.dt_max);
+    if (sc.bed_height > sc.height)
+        throw InputError(fmt::format("[{}] bed_height = {} m is taller than the domain (height = {} m)", t.path(),
+                                     sc.bed_height, sc.height));
     validate(s);
     make_drag_law(s.drag);  // unknown names fail here, before any work
     return sc;

@@ -1,5 +1,6 @@
 #include "workflows/case_schema.hpp"
 
+#include "core/case_binding.hpp"
 #include "workflows/drag_compare.hpp"
 #include "workflows/pipeline.hpp"
 #ifdef MLF_HAVE_FITTING
@@ -21,11 +22,18 @@
 namespace mlf {
 
 namespace {
-void add_output_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("output", "where and how results are written");
-    t.key("dir", ValueType::String, "run folder (default runs/<case name>/); --out overrides it");
+const TableBinding<OutputSettings>& output_binding() {
+    static const TableBinding<OutputSettings> binding = [] {
+        TableBinding<OutputSettings> t("output", "where and how results are written");
+        t.key("dir", &OutputSettings::dir, "run folder (default runs/<case name>/); --out overrides it").optional();
+        return t;
+    }();
+    return binding;
 }
+void add_output_schema(CaseSchema& schema) { schema.add(output_binding().spec()); }
 }  // namespace
+
+OutputSettings output_settings(const CaseTable& output) { return output_binding().read(output); }
 
 const CaseSchema& case_schema() {
     static const CaseSchema schema = [] {

@@ -6,4 +6,10 @@ namespace mlf {
 
 const CaseSchema& case_schema();
 
+// The [output] table.
+struct OutputSettings {
+    std::string dir;  // run folder; empty: runs/<case name>/
+};
+OutputSettings output_settings(const CaseTable& output);
+
 }  // namespace mlf

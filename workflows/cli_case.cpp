@@ -23,7 +23,8 @@ namespace {
 
 std::filesystem::path run_folder(const Case& c, const std::string& out_option) {
     if (!out_option.empty()) return out_option;
-    if (c.root.has_table("output") && c.root.table("output").has("dir")) return c.root.table("output").string("dir");
+    if (c.root.has_table("output"))
+        if (const auto o = output_settings(c.root.table("output")); !o.dir.empty()) return o.dir;
     return std::filesystem::path("runs") / c.name;
 }
 
@@ -65,6 +66,7 @@ void run_case(const std::string& file, const std::string& out_option, bool resum
     const bool pipeline = c.root.has_table("workflow");
     if (pipeline) pipeline_stage_names(c);  // validates before anything is written
     check_scene_inputs(c);
+    validate_case(c);
     Timer timer;
     // Everything is written into the staging folder of the run folder; the previous results are
     // replaced only when the run succeeds (core/run_folder.hpp).
@@ -129,6 +131,7 @@ void add_case_commands(CLI::App& app) {
         const Case c = read_case(*check_file, case_schema());
         if (c.root.has_table("workflow")) pipeline_stage_names(c);
         check_scene_inputs(c);
+        validate_case(c);
         std::cout << "# " << *check_file << ": valid; resolved with every default filled in\n" << to_toml(c.root);
     });
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/case_binding.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "core/strings.hpp"
@@ -29,20 +30,29 @@ int pipeline_rank(const std::string& stage) {
     return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
 }
 
-void add_workflow_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("workflow", "the multi-level pipeline: which stages run, and given inputs");
-    t.key("stages", ValueType::StringList,
-          "stages to run, in pipeline order (default: every stage whose table is in the case)")
-        .choices(pipeline_order());
-    t.key("report", ValueType::Boolean, "write report.html with every stage's charts and tables").default_value(true);
-    t.key("force", ValueType::StringList, "stages to rerun even when their cached result is current")
-        .default_value(std::vector<std::string>{})
-        .choices(pipeline_order());
-    t.key("standard_closures", ValueType::Boolean,
-          "when the TFM uses fitted closures, also run its scene with the standard ones (for the comparison)")
-        .default_value(true);
-    add_scene_sizing_schema(t);
+namespace {
+// The [workflow] table: every key bound to the member it fills (core/case_binding.hpp).
+const TableBinding<WorkflowSettings>& workflow_binding() {
+    using S = WorkflowSettings;
+    static const TableBinding<S> binding = [] {
+        TableBinding<S> t("workflow", "the multi-level pipeline: which stages run, and given inputs");
+        t.key("stages", &S::stages, "stages to run, in pipeline order (default: every stage whose table is in the case)")
+            .optional()
+            .choices(pipeline_order());
+        t.key("report", &S::report, "write report.html with every stage's charts and tables");
+        t.key("force", &S::force, "stages to rerun even when their cached result is current").choices(pipeline_order());
+        t.key("standard_closures", &S::standard_closures,
+              "when the TFM uses fitted closures, also run its scene with the standard ones (for the comparison)");
+        bind_scene_sizing_keys(t.within(&S::sizing));
+        return t;
+    }();
+    return binding;
 }
+}  // namespace
+
+void add_workflow_schema(CaseSchema& schema) { schema.add(workflow_binding().spec()); }
+
+WorkflowSettings workflow_settings(const CaseTable& workflow) { return workflow_binding().read(workflow); }
 
 namespace {
 
@@ -110,7 +120,7 @@ std::string stage_hash(const Case& c, const Stage& stage, const std::vector<Stag
     inputs["files"] = nlohmann::json::object();
     hash_named_files(inputs["table"], run_dir, inputs["files"]);
     if (c.root.has_table("workflow") && stage.table == "tfm")
-        inputs["standard_closures"] = c.root.table("workflow").boolean("standard_closures");
+        inputs["standard_closures"] = workflow_settings(c.root.table("workflow")).standard_closures;
     for (const auto& u : upstream) inputs["upstream"][u.stage] = u.hash;
     // Hand-offs name files inside the run folder; hashed relative to it, a copied or moved run
     // folder stays current.
@@ -186,6 +196,71 @@ Case resolve_handoffs(const Case& c, const RunOptions& options) {
     return out;
 }
 
+namespace {
+// The stage a hand-off token names ("" for a value that is not a token).
+std::string token_stage(const std::string& value) {
+    for (const char* stage : {"lbm", "fit", "ktgf"})
+        if (value == std::string("@") + stage || value == std::string("fitted:@") + stage) return stage;
+    return value.rfind("@", 0) == 0 || value.rfind("fitted:@", 0) == 0 ? value.substr(value.find('@') + 1) : std::string();
+}
+
+// Replaces the hand-off tokens of a stage table by stand-ins (see validate_case); throws for a
+// token whose stage the case does not run.
+void stand_in_handoffs(CaseTable& t, const Case& c, const std::vector<std::string>& stages) {
+    auto check = [&](const std::string& key, const std::string& value) {
+        const std::string stage = token_stage(value);
+        if (stage.empty()) return false;
+        if (std::find(stages.begin(), stages.end(), stage) == stages.end())
+            throw InputError(fmt::format("{}:{}: '{}{}': \"{}\" names the output of stage {}, which this case does "
+                                         "not run{}",
+                                         c.file.string(), t.line(key), t.path().empty() ? "" : t.path() + ".", key,
+                                         value, stage,
+                                         c.root.has_table("workflow") ? fmt::format("; add a [{}] table", stage)
+                                                                      : "; hand-offs need a [workflow] table"));
+        return true;
+    };
+    std::vector<std::string> erase;
+    for (auto& [key, value] : t.mutable_values()) {
+        if (auto* str = std::get_if<std::string>(&value); str && check(key, *str)) {
+            if (key == "drag") *str = "ergun_wen_yu_min";
+            else if (key == "closures") erase.push_back(key);
+        }
+        if (auto* list = std::get_if<std::vector<std::string>>(&value))
+            for (const auto& item : *list) check(key, item);
+    }
+    for (const auto& key : erase) t.mutable_values().erase(key);
+    for (auto& [name, sub] : t.mutable_tables()) stand_in_handoffs(sub, c, stages);
+    for (auto& [name, list] : t.mutable_table_lists())
+        for (auto& sub : list) stand_in_handoffs(sub, c, stages);
+}
+}  // namespace
+
+void validate_case(const Case& c) {
+    const bool pipeline = c.root.has_table("workflow");
+    std::vector<std::string> stages;  // what runs: the selected stages, or every stage table of the case
+    if (pipeline) stages = pipeline_stage_names(c);
+    else
+        for (const Stage& stage : builtin_stages())
+            if (c.root.has_table(stage.table)) stages.push_back(stage.table);
+    const bool from_dpm = pipeline && c.root.has_table("dpm");
+    for (const Stage& stage : builtin_stages()) {
+        if (!c.root.has_table(stage.table) || !stage.validate) continue;
+        if (pipeline && std::find(stages.begin(), stages.end(), stage.table) == stages.end()) continue;
+        CaseTable t = c.root.table(stage.table);
+        stand_in_handoffs(t, c, stages);
+        if (stage.table == "lbm" && !t.has("phi") && from_dpm) t.set("phi", std::vector<double>{0.3});
+        if (stage.table == "tfm" && from_dpm && workflow_settings(c.root.table("workflow")).sizing.tfm_scene == "dpm")
+            continue;  // its scene is the DPM's, checked there
+        try {
+            stage.validate(t);
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            if (what.rfind(c.file.string(), 0) == 0) throw;
+            throw InputError(fmt::format("{}: {}", c.file.string(), what));
+        }
+    }
+}
+
 std::vector<std::string> pipeline_stage_names(const Case& c) {
     std::vector<std::string> names;
     for (const Stage* s : selected_stages(c)) names.push_back(s->table);
@@ -197,7 +272,7 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
     Case c = resolve_handoffs(input, RunOptions{options.resume, manifest.run_dir(), true, {}, {}});
     size_scenes(c, manifest);
     const StageCache cache(manifest.run_dir());
-    const auto& force = c.root.table("workflow").strings("force");
+    const auto force = workflow_settings(c.root.table("workflow")).force;
     std::vector<StageOutcome> outcomes;
     const auto chosen = selected_stages(c);
     for (const Stage* stage : chosen) {
@@ -270,7 +345,7 @@ std::vector<StageOutcome> run_pipeline(const Case& input, Manifest& manifest, co
     for (const auto& o : outcomes)
         summary.push_back({{"stage", o.stage}, {"cached", o.cached}, {"hash", o.hash}, {"wall_s", o.wall_s}});
     manifest.set_derived("stages", summary);
-    if (c.root.table("workflow").boolean("report")) write_pipeline_report(c, outcomes, manifest);
+    if (workflow_settings(c.root.table("workflow")).report) write_pipeline_report(c, outcomes, manifest);
     manifest.save();
     return outcomes;
 }

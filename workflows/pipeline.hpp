@@ -11,13 +11,32 @@
 #include "core/manifest.hpp"
 #include "core/run_folder.hpp"
 #include "workflows/pipeline_report.hpp"
+#include "workflows/scene_sizing.hpp"
 #include "workflows/stages.hpp"
 
 namespace mlf {
 
 class CaseSchema;
 
+// The [workflow] table.
+struct WorkflowSettings {
+    std::vector<std::string> stages;  // empty: every stage whose table is in the case
+    bool report = true;
+    std::vector<std::string> force;
+    bool standard_closures = true;
+    SceneSizingSettings sizing;
+};
 void add_workflow_schema(CaseSchema& schema);
+WorkflowSettings workflow_settings(const CaseTable& workflow);
+
+// The validation `mlf check` and `mlf run` share, before anything is written: every stage table
+// read into its settings with its cross-key checks (Stage::validate), and every hand-off token
+// ("@lbm", "fitted:@fit", "@fit", "@ktgf") naming a stage the case runs. Values the pipeline
+// derives from upstream stages are stood in for: a hand-off drag law by min(Ergun, Wen-Yu), a
+// hand-off closure file by [tfm.ktgf], LBM solid fractions sized from [dpm] by its packing, and a
+// TFM scene taken from [dpm] is checked as the DPM scene. InputError naming the file, the line
+// and the key.
+void validate_case(const Case& c);
 
 // Position of a stage in the pipeline (unknown names sort last, in registration order).
 int pipeline_rank(const std::string& stage);

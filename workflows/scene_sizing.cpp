@@ -28,49 +28,51 @@
 
 namespace mlf {
 
-void add_scene_sizing_schema(TableSpec& t) {
-    t.key("lbm_phi_points", ValueType::Integer, "solid fractions of an LBM campaign sized from the DPM scene")
-        .default_value(std::int64_t{4})
-        .min(1)
-        .max(50);
-    t.key("lbm_re_points", ValueType::Integer, "finite Reynolds numbers per phi (besides Stokes flow) of such a campaign")
-        .default_value(std::int64_t{1})
+void bind_scene_sizing_keys(TableBinding<SceneSizingSettings>& t) {
+    using S = SceneSizingSettings;
+    t.key("lbm_phi_points", &S::lbm_phi_points, "solid fractions of an LBM campaign sized from the DPM scene").min(1).max(50);
+    t.key("lbm_re_points", &S::lbm_re_points, "finite Reynolds numbers per phi (besides Stokes flow) of such a campaign")
         .min(0)
         .max(50);
-    t.key("lbm_re_max", ValueType::Real,
+    t.key("lbm_re_max", &S::lbm_re_max,
           "largest Re such a campaign runs (above it the fitted law extrapolates, and the report says so)")
-        .default_value(300.0)
         .min(0.0, false)
         .max(2000.0);
-    t.key("lbm_sizing", ValueType::String,
+    t.key("lbm_sizing", &S::lbm_sizing,
           "where the LBM campaign's (phi, Re) points come from: first_pass (the force-weighted density of a short DPM "
           "pass with a stand-in law), estimate (the a-priori range of the scene), auto (first_pass for a fluidised "
           "scene, estimate for a fixed bed)")
-        .default_value(std::string("auto"))
         .choices({"auto", "first_pass", "estimate"});
-    t.key("lbm_first_pass_s", ValueType::Real, "simulated time of the sizing's first DPM pass (0: the [dpm] end_time)")
+    t.key("lbm_first_pass_s", &S::lbm_first_pass_s, "simulated time of the sizing's first DPM pass (0: the [dpm] end_time)")
         .units("s")
-        .default_value(0.0)
         .min(0.0);
-    t.key("lbm_coverage_goal", ValueType::Real,
+    t.key("lbm_coverage_goal", &S::lbm_coverage_goal,
           "fraction of the DPM's drag impulse the LBM table's hull should hold (derived.dpm.drag_coverage)")
-        .default_value(0.9)
         .min(0.0)
         .max(1.0);
-    t.key("lbm_re_quantile", ValueType::Real, "force-weighted quantile of Re a sized campaign reaches at each phi")
-        .default_value(0.98)
+    t.key("lbm_re_quantile", &S::lbm_re_quantile, "force-weighted quantile of Re a sized campaign reaches at each phi")
         .min(0.5)
         .max(1.0);
-    t.key("lbm_budget_s", ValueType::Real,
+    t.key("lbm_budget_s", &S::lbm_budget_s,
           "wall-time budget of a sized LBM campaign ([lbm] budget_s; a campaign predicted over it says so)")
         .units("s")
-        .default_value(0.0)
         .min(0.0);
-    t.key("tfm_scene", ValueType::String,
-          "dpm: the TFM takes every scene key it does not set itself from [dpm]; own: only its own keys")
-        .default_value(std::string("dpm"))
+    t.key("tfm_scene", &S::tfm_scene, "dpm: the TFM takes every scene key it does not set itself from [dpm]; own: only its own keys")
         .choices({"dpm", "own"});
 }
+
+namespace {
+
+// The sizing keys of a resolved [workflow] table.
+SceneSizingSettings sizing_settings(const CaseTable& workflow) {
+    static const TableBinding<SceneSizingSettings> binding = [] {
+        TableBinding<SceneSizingSettings> b("workflow", "the sizing keys of [workflow]");
+        bind_scene_sizing_keys(b);
+        return b;
+    }();
+    return binding.read(workflow);
+}
+}  // namespace
 
 namespace {
 
@@ -189,14 +191,14 @@ double campaign_cost_s(const lbm::CampaignSettings& s) {
 
 void size_lbm_from_dpm(Case& c, Manifest& m) {
     CaseTable& lbm = c.root.mutable_tables().at("lbm");
-    const CaseTable& wf = c.root.table("workflow");
+    const SceneSizingSettings wf = sizing_settings(c.root.table("workflow"));
     const dpm::DpmScene scene = scene_for_estimate(c.root.table("dpm"), m);
     const dpm::PhiReRange range = dpm::estimate_phi_re_range(scene);
     m.set_derived("dpm_estimated_range", {{"phi_min", range.phi_min}, {"phi_max", range.phi_max},
                                           {"re_min", range.re_min}, {"re_max", range.re_max},
                                           {"u_mf_m_s", range.u_mf}, {"u_terminal_m_s", range.u_terminal}});
     // The budget reaches the campaign whether or not the points are sized here.
-    if (!given(lbm, "budget_s") && wf.real("lbm_budget_s") > 0) lbm.set("budget_s", wf.real("lbm_budget_s"));
+    if (!given(lbm, "budget_s") && wf.lbm_budget_s > 0) lbm.set("budget_s", wf.lbm_budget_s);
     if (given(lbm, "phi") || given(lbm, "re")) {
         m.add_choice("lbm.phi", list_text(lbm.has("phi") ? lbm.reals("phi") : std::vector<double>{}),
                      "as given in [lbm] phi (the campaign is not sized from the DPM scene)");
@@ -210,7 +212,7 @@ void size_lbm_from_dpm(Case& c, Manifest& m) {
     double phi_cap = 0.6;
     for (const auto& kind : lbm.strings("arrays"))
         phi_cap = std::min(phi_cap, kind == "sc" ? 0.5 : kind == "bcc" ? 0.65 : kind == "fcc" ? 0.7 : 0.6);
-    std::string mode = wf.string("lbm_sizing");
+    std::string mode = wf.lbm_sizing;
     double u_max = scene.background_velocity;
     for (const auto& j : scene.jets) u_max = std::max(u_max, j.velocity);
     for (double u : scene.ramp_velocities) u_max = std::max(u_max, u);
@@ -219,9 +221,9 @@ void size_lbm_from_dpm(Case& c, Manifest& m) {
     ForceDensity density;
     std::string source;
     if (mode == "first_pass") {
-        const auto csv = first_pass(c.root.table("dpm"), scene, wf.real("lbm_first_pass_s"), m);
+        const auto csv = first_pass(c.root.table("dpm"), scene, wf.lbm_first_pass_s, m);
         density = force_density_from_csv(csv);
-        source = fmt::format("the force-weighted density of a first DPM pass ({}; {})", wf.string("lbm_sizing") ==
+        source = fmt::format("the force-weighted density of a first DPM pass ({}; {})", wf.lbm_sizing ==
                              "auto" ? "the scene is fluidised, U = " + fmt::format("{:.3g}", u_max) +
                              " m/s > U_mf = " + fmt::format("{:.3g}", range.u_mf) + " m/s, so an a-priori estimate cannot place its drag" :
                              "[workflow] lbm_sizing = \"first_pass\"", std::filesystem::relative(csv, m.run_dir()).string());
@@ -233,12 +235,12 @@ void size_lbm_from_dpm(Case& c, Manifest& m) {
                              range.phi_min, range.phi_max, range.re_min, range.re_max, range.u_mf);
     }
     CampaignSizing rule;
-    rule.phi_points = static_cast<int>(wf.integer("lbm_phi_points"));
-    rule.re_points = static_cast<int>(wf.integer("lbm_re_points"));
-    rule.re_quantile = wf.real("lbm_re_quantile");
-    rule.re_cap = wf.real("lbm_re_max");
+    rule.phi_points = wf.lbm_phi_points;
+    rule.re_points = wf.lbm_re_points;
+    rule.re_quantile = wf.lbm_re_quantile;
+    rule.re_cap = wf.lbm_re_max;
     rule.phi_cap = phi_cap;
-    rule.coverage_goal = wf.real("lbm_coverage_goal");
+    rule.coverage_goal = wf.lbm_coverage_goal;
     const SizedCampaign sized = size_campaign(density, rule);
     lbm.set("phi", sized.phi);
     lbm.set("re", sized.re);
@@ -527,7 +529,8 @@ void size_scenes(Case& c, Manifest& m) {
     if (!c.root.has_table("workflow")) return;
 #ifdef MLF_HAVE_DPM
     if (c.root.has_table("dpm") && c.root.has_table("lbm")) size_lbm_from_dpm(c, m);
-    if (c.root.has_table("dpm") && c.root.has_table("tfm") && c.root.table("workflow").string("tfm_scene") == "dpm")
+    if (c.root.has_table("dpm") && c.root.has_table("tfm") &&
+        sizing_settings(c.root.table("workflow")).tfm_scene == "dpm")
         tfm_scene_from_dpm(c, m);
     if (c.root.has_table("dpm") && c.root.has_table("ktgf")) ktgf_from_dpm(c, m);
 #endif

@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/case_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/manifest.hpp"
 
 namespace mlf {
@@ -56,7 +56,18 @@ double predicted_coverage(const ForceDensity& density, const std::vector<double>
                           const std::vector<double>& re_limit);
 
 // The [workflow] keys that steer the sizing.
-void add_scene_sizing_schema(TableSpec& workflow);
+struct SceneSizingSettings {
+    int lbm_phi_points = 4;
+    int lbm_re_points = 1;
+    double lbm_re_max = 300.0;
+    std::string lbm_sizing = "auto";  // "auto" | "first_pass" | "estimate"
+    double lbm_first_pass_s = 0.0;
+    double lbm_coverage_goal = 0.9;
+    double lbm_re_quantile = 0.98;
+    double lbm_budget_s = 0.0;
+    std::string tfm_scene = "dpm";  // "dpm" | "own"
+};
+void bind_scene_sizing_keys(TableBinding<SceneSizingSettings>& workflow);
 
 // Checks, before anything is written, that what size_scenes would derive can be derived.
 void check_scene_inputs(const Case& c);

@@ -10,6 +10,7 @@
 #ifdef MLF_HAVE_DPM
 #include "closures/drag_law.hpp"
 #include "dpm/dpm_scene.hpp"
+#include "workflows/pipeline.hpp"
 #include "workflows/plotting.hpp"
 #endif
 #ifdef MLF_HAVE_FITTING
@@ -20,6 +21,7 @@
 
 #include "dpm/granular_campaign.hpp"
 #include "fitting/ktgf_fit.hpp"
+#include "workflows/pipeline.hpp"
 #include "workflows/plotting.hpp"
 #endif
 
@@ -75,7 +77,7 @@ void run_dpm_stage(const Case& c, Manifest& m, const RunOptions& o) {
 void run_tfm_stage(const Case& c, Manifest& m, const RunOptions& o) {
     const CaseTable& t = c.root.table("tfm");
     const bool with_standard = o.pipeline && t.has("closures") && c.root.has_table("workflow") &&
-                               c.root.table("workflow").boolean("standard_closures");
+                               workflow_settings(c.root.table("workflow")).standard_closures;
     if (with_standard) {
         CaseTable standard = t;
         standard.mutable_values().erase("closures");
@@ -108,25 +110,30 @@ std::vector<Stage> register_builtin_stages() {
     stages.push_back({"lbm", "LBM drag campaign on fixed sphere arrays -> drag table",
                       [](const Case& c, Manifest& m, const RunOptions& o) {
                           lbm::run_campaign(lbm::campaign_settings_from_case(c.root.table("lbm")), m, o.resume);
-                      }});
+                      },
+                      [](const CaseTable& t) { lbm::campaign_settings_from_case(t); }});
 #endif
 #ifdef MLF_HAVE_FITTING
     stages.push_back({"fit", "Ceres fit of a drag law to a drag table",
                       [](const Case& c, Manifest& m, const RunOptions&) {
                           fitting::run_fit_stage(fitting::fit_settings_from_case(c.root.table("fit")), m);
-                      }});
+                      },
+                      [](const CaseTable& t) { fitting::make_fit_setup(fitting::fit_settings_from_case(t)); }});
 #endif
 #ifdef MLF_HAVE_DPM
     stages.push_back({"dpm", "CFD-DEM: a bed scene (series, bubbles, time averages, snapshots, checkpoint)",
-                      [](const Case& c, Manifest& m, const RunOptions& o) { run_dpm_stage(c, m, o); }});
+                      [](const Case& c, Manifest& m, const RunOptions& o) { run_dpm_stage(c, m, o); },
+                      [](const CaseTable& t) { dpm::dpm_scene_from_case(t); }});
 #endif
 #ifdef MLF_HAVE_TFM
     stages.push_back({"tfm", "two-fluid model with KTGF: a pseudo-2D bed scene (fields, bubble series)",
-                      [](const Case& c, Manifest& m, const RunOptions& o) { run_tfm_stage(c, m, o); }});
+                      [](const Case& c, Manifest& m, const RunOptions& o) { run_tfm_stage(c, m, o); },
+                      [](const CaseTable& t) { tfm::tfm_scene_from_case(t); }});
 #endif
 #if defined(MLF_HAVE_DPM) && defined(MLF_HAVE_FITTING)
     stages.push_back({"ktgf", "granular DEM scenes (homogeneous cooling, Lees-Edwards shear) -> fitted KTGF closures",
-                      [](const Case& c, Manifest& m, const RunOptions&) { run_ktgf_stage(c.root.table("ktgf"), m); }});
+                      [](const Case& c, Manifest& m, const RunOptions&) { run_ktgf_stage(c.root.table("ktgf"), m); },
+                      [](const CaseTable& t) { dpm::granular_campaign_settings(t); }});
 #endif
     stages.push_back({"compare", "drag-law comparison: tables and charts",
                       [](const Case& c, Manifest& m, const RunOptions& o) {
@@ -135,7 +142,8 @@ std::vector<Stage> register_builtin_stages() {
                           if (c.root.has_table("fit"))
                               s.fit_law = (o.stage_output("fit") / c.root.table("fit").string("out")).string();
                           run_drag_compare(s, m);
-                      }});
+                      },
+                      [](const CaseTable& t) { compare_settings_from_case(t); }});
     return stages;
 }
 }  // namespace

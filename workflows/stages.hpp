@@ -32,6 +32,9 @@ struct Stage {
     std::string table;        // the case table that switches the stage on: "lbm", "fit", "compare", ...
     std::string description;  // one line
     std::function<void(const Case&, Manifest&, const RunOptions&)> run;
+    // Reads the stage's table into its settings as `run` does, with every cross-key check, and
+    // nothing else (InputError on bad input): `mlf check` and `mlf run` call it before any work.
+    std::function<void(const CaseTable&)> validate;
 };
 
 const std::vector<Stage>& builtin_stages();

@@ -8,44 +8,56 @@
 
 #include "closures/drag_law.hpp"
 #include "core/atomic_file.hpp"
-#include "core/case_file.hpp"
+#include "core/case_binding.hpp"
 #include "core/errors.hpp"
 #include "core/strings.hpp"
 
 namespace mlf::drag {
 
 namespace {
+// LAW.toml: every key bound to the FittedLawSpec member it fills (core/case_binding.hpp); the
+// parameters are an open table, read below.
+const TableBinding<FittedLawSpec>& law_binding() {
+    using S = FittedLawSpec;
+    static const TableBinding<S> binding = [] {
+        TableBinding<S> r("", "fitted drag law file");
+        r.spec().key("format_version", ValueType::Integer, "LAW.toml format version").required().min(1).max(1);
+        r.key("form", &S::form, "built-in form name or \"expression\"").required();
+        r.key("expression", &S::expression, "muparser expression in phi, re and the parameters").optional();
+        r.key("convention", &S::convention, "what the form returns").choices({"F_d", "F_t"});
+        r.key("free", &S::free, "the fitted parameters");
+        r.key("covariance", &S::covariance, "covariance of the free parameters, row-major");
+        r.spec().table("parameters", "every parameter of the form: name = value").open();
+        auto& range = r.table("range", "(phi, Re) range of the fitted data");
+        range.key("phi_min", &S::phi_min, "smallest phi of the data").required().min(0.0).max(1.0, false);
+        range.key("phi_max", &S::phi_max, "largest phi of the data").required().min(0.0).max(1.0, false);
+        range.key("re_min", &S::re_min, "smallest Re of the data").required().min(0.0);
+        range.key("re_max", &S::re_max, "largest Re of the data").required().min(0.0);
+        r.key("outside", &S::outside, "named law joined outside the data's span (mlf drag list)").optional();
+        auto& span = r.table("span", "the table's points and the band of the join");
+        span.spec().optional();
+        span.key("phi", &S::span_phi, "solid fraction of every table point").required();
+        span.key("re", &S::span_re, "Reynolds number of every table point").required().min(0.0);
+        span.key("band_phi", &S::band_phi, "width of the join's band in phi").min(0.0, false);
+        span.key("band_log10re", &S::band_log10re, "width of the join's band in log10 Re").min(0.0, false);
+        auto& fit = r.table("fit", "summary of the fit that wrote the file");
+        fit.spec().optional();
+        fit.key("source", &S::source, "fitted table");
+        fit.key("target", &S::target, "fitted column").choices({"F_d", "F_t"});
+        fit.key("n_points", &S::n_points, "data points").min(0);
+        fit.key("rms_rel_error", &S::rms_rel_error, "RMS relative error").min(0.0);
+        fit.key("max_rel_error", &S::max_rel_error, "maximum relative error").min(0.0);
+        fit.key("cv_rms_rel_error", &S::cv_rms_rel_error, "k-fold cross-validated RMS relative error");
+        fit.key("reduced_chi2", &S::reduced_chi2, "2 cost/(N-P)");
+        return r;
+    }();
+    return binding;
+}
+
 const CaseSchema& law_schema() {
     static const CaseSchema schema = [] {
         CaseSchema s;
-        TableSpec& r = s.root();
-        r.key("format_version", ValueType::Integer, "LAW.toml format version").required().min(1).max(1);
-        r.key("form", ValueType::String, "built-in form name or \"expression\"").required();
-        r.key("expression", ValueType::String, "muparser expression in phi, re and the parameters");
-        r.key("convention", ValueType::String, "what the form returns").default_value(std::string("F_d")).choices({"F_d", "F_t"});
-        r.key("free", ValueType::StringList, "the fitted parameters").default_value(std::vector<std::string>{});
-        r.key("covariance", ValueType::RealList, "covariance of the free parameters, row-major")
-            .default_value(std::vector<double>{});
-        r.table("parameters", "every parameter of the form: name = value").open();
-        TableSpec& range = r.table("range", "(phi, Re) range of the fitted data");
-        range.key("phi_min", ValueType::Real, "smallest phi of the data").required().min(0.0).max(1.0, false);
-        range.key("phi_max", ValueType::Real, "largest phi of the data").required().min(0.0).max(1.0, false);
-        range.key("re_min", ValueType::Real, "smallest Re of the data").required().min(0.0);
-        range.key("re_max", ValueType::Real, "largest Re of the data").required().min(0.0);
-        r.key("outside", ValueType::String, "named law joined outside the data's span (mlf drag list)");
-        TableSpec& span = r.table("span", "the table's points and the band of the join").optional();
-        span.key("phi", ValueType::RealList, "solid fraction of every table point").required();
-        span.key("re", ValueType::RealList, "Reynolds number of every table point").required().min(0.0);
-        span.key("band_phi", ValueType::Real, "width of the join's band in phi").default_value(0.05).min(0.0, false);
-        span.key("band_log10re", ValueType::Real, "width of the join's band in log10 Re").default_value(0.5).min(0.0, false);
-        TableSpec& fit = r.table("fit", "summary of the fit that wrote the file").optional();
-        fit.key("source", ValueType::String, "fitted table").default_value(std::string());
-        fit.key("target", ValueType::String, "fitted column").default_value(std::string("F_d")).choices({"F_d", "F_t"});
-        fit.key("n_points", ValueType::Integer, "data points").default_value(std::int64_t{0}).min(0);
-        fit.key("rms_rel_error", ValueType::Real, "RMS relative error").default_value(0.0).min(0.0);
-        fit.key("max_rel_error", ValueType::Real, "maximum relative error").default_value(0.0).min(0.0);
-        fit.key("cv_rms_rel_error", ValueType::Real, "k-fold cross-validated RMS relative error").default_value(0.0);
-        fit.key("reduced_chi2", ValueType::Real, "2 cost/(N-P)").default_value(0.0);
+        s.root() = law_binding().spec();
         return s;
     }();
     return schema;
@@ -68,16 +80,11 @@ FittedLawSpec read_fitted_law(const std::filesystem::path& file) {
         throw InputError(fmt::format("fitted drag law file '{}' does not exist", file.string()));
     const Case c = read_case(file, law_schema());
     const CaseTable& r = c.root;
-    FittedLawSpec s;
-    s.form = r.string("form");
-    s.convention = r.string("convention");
-    s.free = r.strings("free");
-    s.covariance = r.reals("covariance");
+    FittedLawSpec s = law_binding().read(r);
     const CaseTable& params = r.table("parameters");
     if (s.form == "expression") {
         if (!r.has("expression"))
             throw InputError(fmt::format("{}: form = \"expression\" needs an 'expression' key", file.string()));
-        s.expression = r.string("expression");
         for (const auto& [name, v] : params.values()) {
             if (!std::holds_alternative<double>(v))
                 throw InputError(fmt::format("{} must be a number", where(file, params, "parameters." + name)));
@@ -118,19 +125,10 @@ FittedLawSpec read_fitted_law(const std::filesystem::path& file) {
     if (!s.covariance.empty() && s.covariance.size() != s.free.size() * s.free.size())
         throw InputError(fmt::format("{}: has {} entries, expected len(free)^2 = {}", where(file, r, "covariance"),
                                      s.covariance.size(), s.free.size() * s.free.size()));
-    const CaseTable& range = r.table("range");
-    s.phi_min = range.real("phi_min");
-    s.phi_max = range.real("phi_max");
-    s.re_min = range.real("re_min");
-    s.re_max = range.real("re_max");
     if (s.phi_min > s.phi_max || s.re_min > s.re_max)
         throw InputError(fmt::format("{}: [range] minimum above maximum", file.string()));
     if (r.has_table("span")) {
         const CaseTable& sp = r.table("span");
-        s.span_phi = sp.reals("phi");
-        s.span_re = sp.reals("re");
-        s.band_phi = sp.real("band_phi");
-        s.band_log10re = sp.real("band_log10re");
         if (s.span_phi.empty() || s.span_phi.size() != s.span_re.size())
             throw InputError(fmt::format("{}: span.phi and span.re must hold the same positive number of values (got {} "
                                          "and {})",
@@ -140,23 +138,12 @@ FittedLawSpec read_fitted_law(const std::filesystem::path& file) {
                 throw InputError(fmt::format("{}: {} is outside (0, 1)", where(file, sp, "phi"), phi));
     }
     if (r.has("outside")) {
-        s.outside = r.string("outside");
         if (!drag_registry().contains(s.outside))
             throw InputError(fmt::format("{}: unknown outer drag law '{}'{}; known: {}", where(file, r, "outside"),
                                          s.outside, did_you_mean(s.outside, drag_registry().names()),
                                          join(drag_registry().names(), ", ")));
         if (s.span_phi.empty())
             throw InputError(fmt::format("{}: an outer law needs the table's points in [span]", where(file, r, "outside")));
-    }
-    if (r.has_table("fit")) {
-        const CaseTable& f = r.table("fit");
-        s.source = f.string("source");
-        s.target = f.string("target");
-        s.n_points = static_cast<int>(f.integer("n_points"));
-        s.rms_rel_error = f.real("rms_rel_error");
-        s.max_rel_error = f.real("max_rel_error");
-        s.cv_rms_rel_error = f.real("cv_rms_rel_error");
-        s.reduced_chi2 = f.real("reduced_chi2");
     }
     try {
         FittedDrag check(s);  // the expression parses with these parameters

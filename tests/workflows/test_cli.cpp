@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -107,6 +109,38 @@ TEST(Cli, RenamedKeysExitTwoNamingTheirSuccessor) {
                                      "old.toml:16: 'tfm.mu_g': [tfm] mu_g was renamed to [tfm] gas_viscosity"})
             EXPECT_NE(r.out.find(expected), std::string::npos) << command << ": " << expected << "\n" << r.out;
         EXPECT_FALSE(fs::exists(out));
+    }
+    fs::remove_all(dir);
+}
+
+// `mlf check` rejects every input that `mlf run` rejects for its input, with the same exit status
+// and before anything is written: names that do not resolve, hand-offs to stages the case does
+// not run, beds that do not fit, jets off the distributor, tau = 1/2.
+TEST(Cli, CheckRejectsWhatRunRejects) {
+    const fs::path dir = temp_dir("check_run");
+    const std::string species = "[[dpm.species]]\ncount = 10\n";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"unknown_drag", "[dpm]\ndrag = \"ergun_wen\"\n" + species},
+        {"empty_drag", "[dpm]\ndrag = \"\"\n" + species},
+        {"missing_law", "[dpm]\ndrag = \"fitted:" + (dir / "none.toml").string() + "\"\n" + species},
+        {"token_without_stage", "[workflow]\n[dpm]\ndrag = \"fitted:@fit\"\n" + species},
+        {"compare_token_without_fit", "[compare]\nlaws = [\"bvk\", \"fitted:@fit\"]\nplots = false\n"},
+        {"dpm_bed_too_tall", "[dpm]\n[[dpm.species]]\ncount = 100000\n"},
+        {"tfm_bed_too_tall", "[tfm]\nbed_height = 0.5\n"},
+        {"dpm_jet_outside", "[dpm]\n" + species + "[[dpm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 20.0\n"},
+        {"tfm_jet_outside", "[tfm]\n[[tfm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 5.0\n"},
+        {"tau_half", "[lbm]\narrays = [\"sc\"]\nphi = [0.1]\ntau = 0.5\n"},
+    };
+    for (const auto& [name, text] : cases) {
+        const fs::path case_file = dir / (name + ".toml");
+        std::ofstream(case_file) << text;
+        const auto c = run("check " + case_file.string());
+        EXPECT_EQ(c.status, 2) << name << ": " << c.out;
+        EXPECT_NE(c.out.find(case_file.string()), std::string::npos) << name << ": " << c.out;
+        const fs::path out = dir / ("out_" + name);
+        const auto r = run("run " + case_file.string() + " --out " + out.string());
+        EXPECT_EQ(r.status, 2) << name << ": " << r.out;
+        EXPECT_FALSE(fs::exists(out)) << name << ": bad input must be refused before the run folder is made";
     }
     fs::remove_all(dir);
 }
