@@ -235,15 +235,23 @@ void CaseTable::set(const std::string& key, CaseValue value, int line) {
     values_.insert_or_assign(key, std::move(value));
     lines_[key] = line;
 }
+std::string CaseTable::where(const std::string& key) const {
+    const int at = line(key);
+    const std::string quoted = "'" + (path_.empty() ? key : path_ + "." + key) + "'";
+    if (source_.empty()) return at > 0 ? fmt::format("line {}: {}", at, quoted) : quoted;
+    return at > 0 ? fmt::format("{}:{}: {}", source_, at, quoted) : fmt::format("{}: {}", source_, quoted);
+}
 CaseTable& CaseTable::add_table(const std::string& name) {
     CaseTable& t = tables_[name];
     t.set_path(path_.empty() ? name : path_ + "." + name);
+    t.set_source(source_);
     return t;
 }
 CaseTable& CaseTable::add_list_element(const std::string& name) {
     auto& list = lists_[name];
     list.emplace_back();
     list.back().set_path(fmt::format("{}{}[{}]", path_.empty() ? "" : path_ + ".", name, list.size() - 1));
+    list.back().set_source(source_);
     return list.back();
 }
 
@@ -425,6 +433,7 @@ Case resolve(const toml::table& tbl, const std::string& source, const CaseSchema
     Case c;
     c.file = source;
     c.name = std::filesystem::path(source).stem().string();
+    c.root.set_source(source);
     reader.read_table(&tbl, 1, schema.root(), c.root);
     if (!reader.problems.empty()) {
         std::string message = fmt::format("{} problem{} in case file {}:\n", reader.problems.size(),

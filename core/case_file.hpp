@@ -17,6 +17,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/errors.hpp"
+
 namespace mlf {
 
 // Limits on what a case file may hold, checked before anything else reads it: a value is a name,
@@ -148,6 +150,10 @@ public:
     int line(const std::string& key) const;
     // Dotted path of this table ("dpm.gas"), for messages.
     const std::string& path() const { return path_; }
+    // Where a key is, for a message: "case.toml:12: 'dpm.jets[0].x'" (without the line when the
+    // value is a default, without the file when the table was built in code).
+    std::string where(const std::string& key) const;
+    const std::string& source() const { return source_; }
 
     const std::map<std::string, CaseValue>& values() const { return values_; }
     const std::map<std::string, CaseTable>& tables() const { return tables_; }
@@ -162,10 +168,12 @@ public:
     std::map<std::string, CaseTable>& mutable_tables() { return tables_; }
     std::map<std::string, std::vector<CaseTable>>& mutable_table_lists() { return lists_; }
     void set_path(std::string path) { path_ = std::move(path); }
+    void set_source(std::string source) { source_ = std::move(source); }
 
 private:
     const CaseValue& value(const std::string& key) const;
     std::string path_;
+    std::string source_;  // the file the table was read from
     std::map<std::string, CaseValue> values_;
     std::map<std::string, int> lines_;
     std::map<std::string, CaseTable> tables_;
@@ -178,6 +186,11 @@ struct Case {
     CaseTable root;
 };
 
+// Runs `check` (a reader's cross-key checks); an InputError it throws is prefixed with where `key`
+// is ("case.toml:12: 'dpm.drag': unknown drag law ...").
+template <class F>
+void at_key(const CaseTable& t, const std::string& key, F&& check);
+
 // Reads and validates; throws InputError naming every problem as "file:line: message".
 Case read_case(const std::filesystem::path& file, const CaseSchema& schema);
 Case parse_case(const std::string& text, const std::string& source_name, const CaseSchema& schema);
@@ -185,5 +198,14 @@ Case parse_case(const std::string& text, const std::string& source_name, const C
 // The resolved case as TOML text (for `mlf check`) and as JSON (for the manifest).
 std::string to_toml(const CaseTable& table);
 nlohmann::json to_json(const CaseTable& table);
+
+template <class F>
+void at_key(const CaseTable& t, const std::string& key, F&& check) {
+    try {
+        check();
+    } catch (const InputError& e) {
+        throw InputError(t.where(key) + ": " + e.what());
+    }
+}
 
 }  // namespace mlf

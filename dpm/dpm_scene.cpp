@@ -146,7 +146,7 @@ void add_dpm_schema(CaseSchema& schema) { schema.add(dpm_binding().spec()); }
 DpmScene dpm_scene_from_case(const CaseTable& t) {
     DpmScene s = dpm_binding().read(t);
     if (!s.initial_state.empty() && !std::filesystem::exists(s.initial_state))
-        throw InputError(fmt::format("[{}] initial_state: file '{}' does not exist", t.path(), s.initial_state));
+        throw InputError(fmt::format("{}: file '{}' does not exist", t.where("initial_state"), s.initial_state));
     if (s.species.empty())
         throw InputError(fmt::format("[{}] needs at least one [[{}.species]] table (diameter, density, count or bed_height)",
                                      t.path(), t.path()));
@@ -154,7 +154,8 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
         DpmSpecies& sp = s.species[k];
         if (sp.count == 0) {
             if (!(sp.bed_height > 0.0))
-                throw InputError(fmt::format("[{}.species[{}]] species '{}': give count or bed_height", t.path(), k, sp.name));
+                throw InputError(fmt::format("{}: species '{}': give count or bed_height",
+                                             t.table_list("species")[k].where("count"), sp.name));
             const double vp = kPi * sp.diameter * sp.diameter * sp.diameter / 6.0;
             sp.count = std::lround(s.packing * s.box[0] * s.box[1] * sp.bed_height / vp);
         }
@@ -163,15 +164,16 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
         if (jet.centre_b < 0.0) jet.centre_b = 0.5 * s.box[1];
     if (!s.ramp_velocities.empty()) {
         if (s.ramp_average > s.ramp_hold)
-            throw InputError(fmt::format("[{}.ramp] average = {} s exceeds hold = {} s", t.path(), s.ramp_average, s.ramp_hold));
+            throw InputError(fmt::format("{}: average = {} s exceeds hold = {} s", t.table("ramp").where("average"),
+                                         s.ramp_average, s.ramp_hold));
         const double needed = s.ramp_start + s.ramp_velocities.size() * s.ramp_hold;
         if (s.end_time < needed - 0.5 * s.gas.dt)
-            throw InputError(fmt::format("[{}] end_time = {} s ends before the ramp's last step (start + {} x hold = {} s)",
-                                         t.path(), s.end_time, s.ramp_velocities.size(), needed));
+            throw InputError(fmt::format("{}: end_time = {} s ends before the ramp's last step (start + {} x hold = {} s)",
+                                         t.where("end_time"), s.end_time, s.ramp_velocities.size(), needed));
     }
     if (s.average_start >= s.end_time)
-        throw InputError(fmt::format("[{}.output] average_start = {} s is not before end_time = {} s", t.path(),
-                                     s.average_start, s.end_time));
+        throw InputError(fmt::format("{}: average_start = {} s is not before end_time = {} s",
+                                     t.table("output").where("average_start"), s.average_start, s.end_time));
 
     // Checks that need several keys, before any work: the grid must hold the particles' cubes,
     // the jets must lie on the distributor, the drag law must exist.
@@ -180,17 +182,20 @@ DpmScene dpm_scene_from_case(const CaseTable& t) {
     for (int a = 0; a < 3; ++a) {
         const double h = s.box[a] / s.cells[a];
         if (h < std::cbrt(kPi / 6.0) * d_max)
-            throw InputError(fmt::format("[{}] cells: the gas cell along axis {} ({:.4g} m) is smaller than the "
-                                         "largest particle's equal-volume cube; use fewer cells", t.path(), a, h));
+            throw InputError(fmt::format("{}: the gas cell along axis {} ({:.4g} m) is smaller than the "
+                                         "largest particle's equal-volume cube; use fewer cells", t.where("cells"), a, h));
         if (s.box[a] < 2.0 * d_max)
-            throw InputError(fmt::format("[{}] box: extent {} m along axis {} holds less than two diameters", t.path(), s.box[a], a));
+            throw InputError(fmt::format("{}: extent {} m along axis {} holds less than two diameters", t.where("box"),
+                                         s.box[a], a));
     }
-    for (const auto& jet : s.jets)
-        if (jet.centre_a - 0.5 * jet.width < -1e-12 || jet.centre_a + 0.5 * jet.width > s.box[0] + 1e-12)
-            throw InputError(fmt::format("[{}.jets] jet at x = {} m, width {} m leaves the distributor [0, {}] m",
-                                         t.path(), jet.centre_a, jet.width, s.box[0]));
-    if (s.initial_state.empty()) check_lattice_fits(s);
-    make_drag_law(s.drag);
+    for (std::size_t k = 0; k < s.jets.size(); ++k) {
+        const grid::Jet& jet = s.jets[k];
+        if (!jet.within(s.box[0]))
+            throw InputError(fmt::format("{}: jet at x = {} m, width {} m leaves the distributor [0, {}] m",
+                                         t.table_list("jets")[k].where("x"), jet.centre_a, jet.width, s.box[0]));
+    }
+    if (s.initial_state.empty()) at_key(t, "box", [&] { check_lattice_fits(s); });
+    at_key(t, "drag", [&] { make_drag_law(s.drag); });
     return s;
 }
 

@@ -16,6 +16,11 @@
 
 namespace mlf::fitting {
 
+const std::vector<std::string>& fit_loss_names() {
+    static const std::vector<std::string> names{"none", "huber", "cauchy"};
+    return names;
+}
+
 namespace {
 // The [fit] table: every key bound to the member it fills (core/case_binding.hpp).
 const TableBinding<FitSettings>& fit_binding() {
@@ -32,11 +37,11 @@ const TableBinding<FitSettings>& fit_binding() {
                                                                 did_you_mean(s, drag::drag_form_names()));
             });
         t.key("expression", &S::expression, "custom form: muparser expression in phi, re and the params").optional();
-        t.key("convention", &S::convention, "what the expression returns").choices({"F_d", "F_t"});
+        t.key("convention", &S::convention, "what the expression returns").choices(drag::drag_column_names());
         t.key("params", &S::params, "parameters NAME=VALUE[:LOWER:UPPER]");
         t.key("free", &S::free, "the fitted parameters (default: the form's default set)");
-        t.key("target", &S::target, "fitted column").choices({"F_d", "F_t"});
-        t.key("loss", &S::loss, "robust loss").choices({"none", "huber", "cauchy"});
+        t.key("target", &S::target, "fitted column").choices(drag::drag_column_names());
+        t.key("loss", &S::loss, "robust loss").choices(fit_loss_names());
         t.key("loss_scale", &S::loss_scale, "scale of the robust loss on the residual (0: 1 with sigma, 0.05 without)").min(0.0);
         t.key("folds", &S::folds, "k of the k-fold cross-validation (0: off)").min(0).max(1000);
         t.key("outside", &S::outside,
@@ -59,14 +64,16 @@ void add_fit_schema(CaseSchema& schema) { schema.add(fit_binding().spec()); }
 FitSettings fit_settings_from_case(const CaseTable& c) {
     FitSettings s = fit_binding().read(c);
     if (s.form.empty() == s.expression.empty())
-        throw InputError(fmt::format("{}: give exactly one of fit.form and fit.expression", c.path().empty() ? "[fit]" : c.path()));
+        throw InputError(fmt::format("{}: give exactly one of fit.form and fit.expression",
+                                     c.where(s.form.empty() ? "expression" : "form")));
     return s;
 }
 
 DragFitSetup make_fit_setup(const FitSettings& s) {
     DragFitSetup setup = make_fit_setup(s.form, s.expression, s.params, s.free, s.convention);
-    if (s.loss != "none" && s.loss != "huber" && s.loss != "cauchy")
-        throw InputError(fmt::format("loss '{}': use none, huber or cauchy", s.loss));
+    const auto& losses = fit_loss_names();
+    if (std::find(losses.begin(), losses.end(), s.loss) == losses.end())
+        throw InputError(fmt::format("loss '{}': use {}", s.loss, join(losses, ", ")));
     setup.loss = s.loss;
     setup.loss_scale = s.loss_scale;
     setup.folds = s.folds;

@@ -42,6 +42,8 @@ struct FitSettings {
     std::string outside = "bvk";
 };
 
+// The robust losses of a fit (fitting/drag_fit.cpp): none, huber, cauchy.
+const std::vector<std::string>& fit_loss_names();
 void add_fit_schema(CaseSchema& schema);
 FitSettings fit_settings_from_case(const CaseTable& fit);
 DragFitSetup make_fit_setup(const FitSettings& settings);

@@ -125,7 +125,7 @@ CampaignSettings campaign_settings_from_case(const CaseTable& c) {
     CampaignSettings s = lbm_binding().read(c);
     DragPointSpec& b = s.base;
     if (b.tau != 0 && b.tau <= 0.5)
-        throw InputError(fmt::format("{}: lbm.tau = {} must exceed 1/2 (or be 0 for the sizing)", c.path(), b.tau));
+        throw InputError(fmt::format("{}: tau = {} must exceed 1/2 (or be 0 for the sizing)", c.where("tau"), b.tau));
     s.max_realisations = std::max(b.realisations, s.max_realisations);
     const std::string where = c.path().empty() ? "lbm" : c.path();
     if (!s.re_limit.empty() && s.re_limit.size() != s.phi.size())

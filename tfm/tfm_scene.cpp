@@ -108,13 +108,19 @@ TfmScene tfm_scene_from_case(const CaseTable& t) {
     inlet.background_velocity = sc.background_velocity;
     inlet.jets = sc.jets;
     s.bc.face(2, 1).kind = grid::BoundaryKind::PressureOutlet;
-    s.ktgf = ktgf_set(sc);
+    at_key(t, sc.closures.empty() ? std::string("ktgf") : std::string("closures"), [&] { s.ktgf = ktgf_set(sc); });
     s.numerics.dt_initial = std::min(s.numerics.dt_initial, s.numerics.dt_max);
     if (sc.bed_height > sc.height)
-        throw InputError(fmt::format("[{}] bed_height = {} m is taller than the domain (height = {} m)", t.path(),
+        throw InputError(fmt::format("{}: {} m is taller than the domain (height = {} m)", t.where("bed_height"),
                                      sc.bed_height, sc.height));
+    for (std::size_t k = 0; k < sc.jets.size(); ++k) {
+        const grid::Jet& jet = sc.jets[k];
+        if (!jet.within(sc.width))
+            throw InputError(fmt::format("{}: jet at x = {} m, width {} m leaves the distributor [0, {}] m",
+                                         t.table_list("jets")[k].where("x"), jet.centre_a, jet.width, sc.width));
+    }
     validate(s);
-    make_drag_law(s.drag);  // unknown names fail here, before any work
+    at_key(t, "drag", [&] { make_drag_law(s.drag); });  // unknown names fail here, before any work
     return sc;
 }
 

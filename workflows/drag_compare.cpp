@@ -70,7 +70,7 @@ const TableBinding<DragCompareSettings>& compare_binding() {
                 return std::filesystem::is_regular_file(f) ? std::string()
                                                            : fmt::format("data table '{}' does not exist", f);
             });
-        t.key("data_target", &S::data_target, "column of the data table").choices({"F_d", "F_t"});
+        t.key("data_target", &S::data_target, "column of the data table").choices(drag::drag_column_names());
         t.key("bench", &S::bench, "Google Benchmark JSON of bench_drag_laws: chart of cost against deviation").optional();
         return t;
     }();
@@ -83,13 +83,13 @@ void add_compare_schema(CaseSchema& schema) { schema.add(compare_binding().spec(
 DragCompareSettings compare_settings_from_case(const CaseTable& c) {
     DragCompareSettings s = compare_binding().read(c);
     if (s.phi_min >= s.phi_max)
-        throw InputError(fmt::format("{}: compare.phi_min ({}) must be below compare.phi_max ({})", c.path(),
+        throw InputError(fmt::format("{}: compare.phi_min ({}) must be below compare.phi_max ({})", c.where("phi_min"),
                                      s.phi_min, s.phi_max));
     if (s.re_min >= s.re_max)
-        throw InputError(fmt::format("{}: compare.re_min ({}) must be below compare.re_max ({})", c.path(), s.re_min,
+        throw InputError(fmt::format("{}: compare.re_min ({}) must be below compare.re_max ({})", c.where("re_min"), s.re_min,
                                      s.re_max));
     if (!s.bench.empty() && !std::filesystem::is_regular_file(s.bench))
-        throw InputError(fmt::format("{}: compare.bench file '{}' does not exist", c.path(), s.bench));
+        throw InputError(fmt::format("{}: file '{}' does not exist", c.where("bench"), s.bench));
     return s;
 }
 

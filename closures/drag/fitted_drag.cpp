@@ -24,7 +24,7 @@ const TableBinding<FittedLawSpec>& law_binding() {
         r.spec().key("format_version", ValueType::Integer, "LAW.toml format version").required().min(1).max(1);
         r.key("form", &S::form, "built-in form name or \"expression\"").required();
         r.key("expression", &S::expression, "muparser expression in phi, re and the parameters").optional();
-        r.key("convention", &S::convention, "what the form returns").choices({"F_d", "F_t"});
+        r.key("convention", &S::convention, "what the form returns").choices(drag_column_names());
         r.key("free", &S::free, "the fitted parameters");
         r.key("covariance", &S::covariance, "covariance of the free parameters, row-major");
         r.spec().table("parameters", "every parameter of the form: name = value").open();
@@ -43,7 +43,7 @@ const TableBinding<FittedLawSpec>& law_binding() {
         auto& fit = r.table("fit", "summary of the fit that wrote the file");
         fit.spec().optional();
         fit.key("source", &S::source, "fitted table");
-        fit.key("target", &S::target, "fitted column").choices({"F_d", "F_t"});
+        fit.key("target", &S::target, "fitted column").choices(drag_column_names());
         fit.key("n_points", &S::n_points, "data points").min(0);
         fit.key("rms_rel_error", &S::rms_rel_error, "RMS relative error").min(0.0);
         fit.key("max_rel_error", &S::max_rel_error, "maximum relative error").min(0.0);

@@ -50,6 +50,13 @@ class DragLaw;
 
 namespace mlf::drag {
 
+// The two quantities a drag table column or a law's form gives: F_d (drag only) and
+// F_t = F_d/(1−φ) (with the mean pressure gradient; docs/physics/conventions.md §1).
+inline const std::vector<std::string>& drag_column_names() {
+    static const std::vector<std::string> names{"F_d", "F_t"};
+    return names;
+}
+
 struct FittedLawSpec {
     std::string form;        // built-in form name or "expression"
     std::string expression;  // form == "expression" only

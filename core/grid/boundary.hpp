@@ -39,6 +39,10 @@ struct Jet {
     double start = 0.0;
     double duration = std::numeric_limits<double>::infinity();
     bool active(double t) const { return t >= start && t < start + duration; }
+    // The jet's width lies on a face of extent [0, length] along its first tangential axis.
+    bool within(double length) const {
+        return centre_a - 0.5 * width >= -1e-12 && centre_a + 0.5 * width <= length + 1e-12;
+    }
 };
 
 struct FaceBoundary {

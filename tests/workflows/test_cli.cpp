@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -119,24 +120,27 @@ TEST(Cli, RenamedKeysExitTwoNamingTheirSuccessor) {
 TEST(Cli, CheckRejectsWhatRunRejects) {
     const fs::path dir = temp_dir("check_run");
     const std::string species = "[[dpm.species]]\ncount = 10\n";
-    const std::vector<std::pair<std::string, std::string>> cases{
-        {"unknown_drag", "[dpm]\ndrag = \"ergun_wen\"\n" + species},
-        {"empty_drag", "[dpm]\ndrag = \"\"\n" + species},
-        {"missing_law", "[dpm]\ndrag = \"fitted:" + (dir / "none.toml").string() + "\"\n" + species},
-        {"token_without_stage", "[workflow]\n[dpm]\ndrag = \"fitted:@fit\"\n" + species},
-        {"compare_token_without_fit", "[compare]\nlaws = [\"bvk\", \"fitted:@fit\"]\nplots = false\n"},
-        {"dpm_bed_too_tall", "[dpm]\n[[dpm.species]]\ncount = 100000\n"},
-        {"tfm_bed_too_tall", "[tfm]\nbed_height = 0.5\n"},
-        {"dpm_jet_outside", "[dpm]\n" + species + "[[dpm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 20.0\n"},
-        {"tfm_jet_outside", "[tfm]\n[[tfm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 5.0\n"},
-        {"tau_half", "[lbm]\narrays = [\"sc\"]\nphi = [0.1]\ntau = 0.5\n"},
+    // name, case text, where the message must point (file:line: 'key', the file name prefixed)
+    const std::vector<std::tuple<std::string, std::string, std::string>> cases{
+        {"unknown_drag", "[dpm]\ndrag = \"ergun_wen\"\n" + species, ":2: 'dpm.drag'"},
+        {"empty_drag", "[dpm]\ndrag = \"\"\n" + species, ":2: 'dpm.drag'"},
+        {"missing_law", "[dpm]\ndrag = \"fitted:" + (dir / "none.toml").string() + "\"\n" + species, ":2: 'dpm.drag'"},
+        {"token_without_stage", "[workflow]\n[dpm]\ndrag = \"fitted:@fit\"\n" + species, ":3: 'dpm.drag'"},
+        {"compare_token_without_fit", "[compare]\nlaws = [\"bvk\", \"fitted:@fit\"]\nplots = false\n",
+         ":2: 'compare.laws'"},
+        {"dpm_bed_too_tall", "[dpm]\n[[dpm.species]]\ncount = 100000\n", ": 'dpm.box'"},
+        {"tfm_bed_too_tall", "[tfm]\nbed_height = 0.5\n", ":2: 'tfm.bed_height'"},
+        {"dpm_jet_outside", "[dpm]\n" + species + "[[dpm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 20.0\n",
+         ":5: 'dpm.jets[0].x'"},
+        {"tfm_jet_outside", "[tfm]\n[[tfm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 5.0\n", ":3: 'tfm.jets[0].x'"},
+        {"tau_half", "[lbm]\narrays = [\"sc\"]\nphi = [0.1]\ntau = 0.5\n", ":4: 'lbm.tau'"},
     };
-    for (const auto& [name, text] : cases) {
+    for (const auto& [name, text, where] : cases) {
         const fs::path case_file = dir / (name + ".toml");
         std::ofstream(case_file) << text;
         const auto c = run("check " + case_file.string());
         EXPECT_EQ(c.status, 2) << name << ": " << c.out;
-        EXPECT_NE(c.out.find(case_file.string()), std::string::npos) << name << ": " << c.out;
+        EXPECT_NE(c.out.find(case_file.string() + where), std::string::npos) << name << ": " << c.out;
         const fs::path out = dir / ("out_" + name);
         const auto r = run("run " + case_file.string() + " --out " + out.string());
         EXPECT_EQ(r.status, 2) << name << ": " << r.out;
