@@ -45,11 +45,15 @@ const TableBinding<GranularCampaignSettings>& ktgf_binding() {
         bind_contact_family_keys(m, &GranularMaterial::model);
         t.key("particles", &S::particles, "particles per scene").min(64).max(200000);
         t.key("seed", &S::seed, "random seed of positions and velocities").min(0);
-        t.key("cooling_fractions", &S::cooling_fractions, "solid fractions of the homogeneous cooling scenes").check(fractions_check);
+        t.key("cooling_fractions", &S::cooling_fractions, "solid fractions of the homogeneous cooling scenes (the restitution fit)")
+            .non_empty()
+            .check(fractions_check);
         t.key("cooling_theta0", &S::cooling_theta0, "granular temperature at the start of cooling").units("m^2/s^2").min(0.0, false);
         t.key("cooling_duration", &S::cooling_duration, "cooling time in Haff times of the input e").min(0.0, false).max(20.0);
         t.key("cooling_samples", &S::cooling_samples, "samples of each cooling curve").min(4).max(10000);
-        t.key("shear_fractions", &S::shear_fractions, "solid fractions of the simple shear scenes").check(fractions_check);
+        t.key("shear_fractions", &S::shear_fractions, "solid fractions of the simple shear scenes (the prefactor fits)")
+            .non_empty()
+            .check(fractions_check);
         t.key("shear_theta", &S::shear_theta, "target granular temperature of the shear scenes (sets the shear rate)")
             .units("m^2/s^2")
             .min(0.0, false);
@@ -81,10 +85,6 @@ GranularCampaignSettings granular_campaign_settings(const CaseTable& c) {
             "must be periodic; set x = \"periodic\" (walls are possible in y)",
             d.path(), d.line("x") > 0 ? fmt::format(" (line {})", d.line("x")) : std::string(),
             d.line("z") > 0 ? fmt::format(" (line {})", d.line("z")) : std::string()));
-    if (s.cooling_fractions.empty())
-        throw InputError("[ktgf] cooling_fractions is empty: the restitution fit needs at least one cooling scene");
-    if (s.shear_fractions.empty())
-        throw InputError("[ktgf] shear_fractions is empty: the prefactor fits need at least one shear scene");
     return s;
 }
 

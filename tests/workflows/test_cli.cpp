@@ -134,6 +134,7 @@ TEST(Cli, CheckRejectsWhatRunRejects) {
          ":5: 'dpm.jets[0].x'"},
         {"tfm_jet_outside", "[tfm]\n[[tfm.jets]]\nx = 0.149\nwidth = 0.01\nvelocity = 5.0\n", ":3: 'tfm.jets[0].x'"},
         {"tau_half", "[lbm]\narrays = [\"sc\"]\nphi = [0.1]\ntau = 0.5\n", ":4: 'lbm.tau'"},
+        {"empty_cooling_fractions", "[ktgf]\ncooling_fractions = []\n", ":2: 'ktgf.cooling_fractions'"},
     };
     for (const auto& [name, text, where] : cases) {
         const fs::path case_file = dir / (name + ".toml");
