@@ -17,6 +17,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/csv.hpp"
+#include "core/case_binding.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/strings.hpp"
@@ -26,21 +27,34 @@
 
 namespace mlf {
 
-void add_levels_schema(CaseSchema& schema) {
-    TableSpec& t = schema.table("levels", "the verdict: DPM seeds and TFM grids, the TFM (fitted, standard) against the DPM");
-    t.key("seeds", ValueType::Integer, "DPM realisations (seeds seed, seed+1, ...; the [dpm] run is the first)")
-        .default_value(std::int64_t{3})
-        .min(1)
-        .max(20);
-    t.key("grids", ValueType::Integer, "TFM grids per closure set (3: Richardson extrapolation; 1: the DPM's grid only)")
-        .default_value(std::int64_t{3})
-        .min(1)
-        .max(3);
-    t.key("times", ValueType::RealList, "times after the jet opens at which the bubble diameters are compared (two; "
-          "clipped to the scene's end)")
-        .units("s")
-        .default_value(std::vector<double>{0.1, 0.2});
-    t.key("threads", ValueType::Integer, "extra runs at a time").default_value(std::int64_t{2}).min(1).max(64);
+namespace {
+const TableBinding<LevelsSettings>& levels_binding() {
+    static const TableBinding<LevelsSettings> binding = [] {
+        TableBinding<LevelsSettings> t("levels",
+                                       "the verdict: DPM seeds and TFM grids, the TFM (fitted, standard) against the DPM");
+        t.key("seeds", &LevelsSettings::seeds, "DPM realisations (seeds seed, seed+1, ...; the [dpm] run is the first)")
+            .min(1).max(20);
+        t.key("grids", &LevelsSettings::grids,
+              "TFM grids per closure set (3: Richardson extrapolation; 1: the DPM's grid only)")
+            .min(1).max(3);
+        t.key("times", &LevelsSettings::times,
+              "times after the jet opens at which the bubble diameters are compared (two; clipped to the scene's end)")
+            .units("s");
+        t.key("threads", &LevelsSettings::threads, "extra runs at a time").min(1).max(64);
+        return t;
+    }();
+    return binding;
+}
+}  // namespace
+
+void add_levels_schema(CaseSchema& schema) { schema.add(levels_binding().spec()); }
+
+LevelsSettings validate_levels_table(const CaseTable& t) {
+    LevelsSettings s = levels_binding().read(t);
+    if (s.times.size() != 2 || !(s.times[0] > 0) || !(s.times[1] > s.times[0]))
+        throw InputError(fmt::format("{}: [levels] times needs two increasing positive times (s after the jet opens)",
+                                     t.where("times")));
+    return s;
 }
 
 Richardson richardson(double fc, double fm, double ff, double r) {
@@ -295,7 +309,8 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
     const auto out = o.stage_output("levels");
     std::filesystem::create_directories(out);
     const dpm::DpmScene scene = dpm::dpm_scene_from_case(dt);
-    const int seeds = static_cast<int>(lt.integer("seeds")), grids = static_cast<int>(lt.integer("grids"));
+    const LevelsSettings ls = validate_levels_table(lt);
+    const int seeds = ls.seeds, grids = ls.grids;
     const bool with_standard = tt.has("closures") && std::filesystem::exists(o.stage_output("tfm") / "standard" / "series.csv");
 
     // The extra runs.
@@ -363,8 +378,8 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
                      for (const auto& x : grid_list) g.push_back(fmt::format("{}x{}", x[0], x[1]));
                      return join(g, ", ");
                  }(),
-                 lt.integer("threads"));
-    run_jobs(jobs, static_cast<int>(lt.integer("threads")));
+                 ls.threads);
+    run_jobs(jobs, ls.threads);
 
     // DPM seeds: when each opened its jets.
     std::vector<double> openings;
@@ -379,10 +394,7 @@ void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o) {
     const double shift = scene.jet_after_settling ? 0.0 : openings.front();
     const double tfm_t0 = (tt.has("initial_state") || scene.jet_after_settling) ? 0.0 : openings.front();
     const double t_end = scene.end_time - shift;
-    const auto asked = lt.reals("times");
-    if (asked.size() != 2 || !(asked[0] > 0) || !(asked[1] > asked[0]))
-        throw InputError(fmt::format("{}:{}: [levels] times needs two increasing positive times (s after the jet opens)",
-                                     c.file.string(), lt.line("times")));
+    const auto& asked = ls.times;
     const bool full_times = t_end >= asked[1] - 1e-9;
     const double t2 = std::min(asked[1], t_end), t1 = full_times ? asked[0] : std::min(asked[0], 0.5 * t2);
     const double win_a = std::max(0.0, scene.average_start - shift), win_b = t_end;

@@ -40,7 +40,16 @@
 
 namespace mlf {
 
+// The [levels] table.
+struct LevelsSettings {
+    int seeds = 3;                       // DPM realisations (the [dpm] run is the first)
+    int grids = 3;                       // TFM grids per closure set
+    std::vector<double> times{0.1, 0.2};  // s after the jet opens: the bubble diameters compared
+    int threads = 2;                     // extra runs at a time
+};
 void add_levels_schema(CaseSchema& schema);
+// Reads [levels] with its checks (InputError with file:line:key); `mlf check` calls it too.
+LevelsSettings validate_levels_table(const CaseTable& t);
 void run_levels_stage(const Case& c, Manifest& m, const RunOptions& o);
 
 // Richardson extrapolation of f on three grids refined by a constant ratio r (f_coarse, f_medium,
