@@ -19,7 +19,7 @@ include(MlfTargets)
 
 add_subdirectory(core)
 add_subdirectory(closures)
-foreach(module lbm dpm tfm fitting)
+foreach(module lbm dpm tfm fitting piv)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

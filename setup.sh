@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   build-essential g++ cmake ninja-build pkg-config git
   libeigen3-dev libceres-dev libgsl-dev
-  libhdf5-dev hdf5-tools
+  libhdf5-dev hdf5-tools libfftw3-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgomp1 libopenmpi-dev openmpi-bin

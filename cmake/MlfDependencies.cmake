@@ -27,3 +27,8 @@ if(NOT TARGET mlf_hdf5)
   target_link_libraries(mlf_hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
   target_compile_definitions(mlf_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 endif()
+
+# FFTW 3 (double precision) ships a pkg-config file on Debian (libfftw3-dev), no CMake package
+# config; the imported target is PkgConfig::FFTW3.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

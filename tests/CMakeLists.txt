@@ -1,4 +1,4 @@
-foreach(module core closures lbm dpm tfm fitting workflows)
+foreach(module core closures lbm dpm tfm fitting piv workflows)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

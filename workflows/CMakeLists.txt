@@ -22,7 +22,7 @@ set_target_properties(mlf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_D
 
 # Each module joins the program when it exists: its library, its case tables, its stage and its
 # commands (workflows/cli_<module>.cpp), switched on by MLF_HAVE_<MODULE>.
-foreach(module lbm fitting dpm tfm)
+foreach(module lbm fitting dpm tfm piv)
   if(TARGET mlf_${module})
     string(TOUPPER ${module} upper)
     target_link_libraries(mlf_workflows PUBLIC mlf::${module})

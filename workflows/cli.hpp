@@ -14,5 +14,6 @@ void add_lbm_commands(CLI::App& app);
 void add_fit_commands(CLI::App& app);
 void add_dpm_commands(CLI::App& app);
 void add_tfm_commands(CLI::App& app);
+void add_piv_commands(CLI::App& app);
 
 }  // namespace mlf::cli

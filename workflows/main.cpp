@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
 #ifdef MLF_HAVE_TFM_CLI
     mlf::cli::add_tfm_commands(app);
 #endif
+#ifdef MLF_HAVE_PIV_CLI
+    mlf::cli::add_piv_commands(app);
+#endif
 
     try {
         app.parse(argc, argv);
