@@ -54,6 +54,39 @@ std::vector<PivVector> piv_field(const Image& a, const Image& b, double dt, cons
     return out;
 }
 
+int median_test(std::vector<PivVector>& field, const AreaGrid& grid, double threshold, double eps) {
+    auto median = [](std::vector<double>& v) {
+        std::sort(v.begin(), v.end());
+        const std::size_t h = v.size() / 2;
+        return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+    };
+    std::vector<char> reject(field.size(), 0);
+    std::vector<double> nx, nz, rx, rz;
+    for (int k = 0; k < grid.count(); ++k) {
+        if (!field[k].valid) continue;
+        const int i = k % grid.nx, j = k / grid.nx;
+        nx.clear(), nz.clear();
+        for (int dj = -1; dj <= 1; ++dj)
+            for (int di = -1; di <= 1; ++di) {
+                const int ii = i + di, jj = j + dj;
+                if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii >= grid.nx || jj >= grid.nz) continue;
+                const PivVector& q = field[jj * grid.nx + ii];
+                if (q.valid) nx.push_back(q.dx), nz.push_back(q.dz);
+            }
+        if (nx.size() < 3) continue;
+        rx = nx, rz = nz;
+        const double mx = median(rx), mz = median(rz);
+        for (std::size_t q = 0; q < nx.size(); ++q) rx[q] = std::abs(nx[q] - mx), rz[q] = std::abs(nz[q] - mz);
+        const double sx = median(rx), sz = median(rz);
+        if (std::abs(field[k].dx - mx) / (sx + eps) > threshold || std::abs(field[k].dz - mz) / (sz + eps) > threshold)
+            reject[k] = 1;
+    }
+    int n = 0;
+    for (std::size_t k = 0; k < field.size(); ++k)
+        if (reject[k]) field[k].valid = false, ++n;
+    return n;
+}
+
 std::vector<AreaReference> reference_field(const ParticleFrame& a, const ParticleFrame& b, const Box& box,
                                            double front_depth, const AreaGrid& grid) {
     std::unordered_map<std::int64_t, std::size_t> in_b;

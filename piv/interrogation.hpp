@@ -43,6 +43,12 @@ struct PivVector {
 // Correlates every area of `a` with `b`, taken `dt` seconds later.
 std::vector<PivVector> piv_field(const Image& a, const Image& b, double dt, const AreaGrid& grid, Correlator& c);
 
+// The normalised median test of Westerweel & Scarano (2005, Exp. Fluids 39, 1096): a vector whose
+// distance from the median of its (up to 8) valid neighbours, per component, exceeds `threshold`
+// times the neighbours' median distance from that median plus `eps` px is marked invalid.
+// Returns the number of vectors rejected.
+int median_test(std::vector<PivVector>& field, const AreaGrid& grid, double threshold = 2.0, double eps = 0.1);
+
 struct AreaReference {
     double u = 0.0, w = 0.0;  // mean front-layer particle velocity [m/s]
     int count = 0;            // front-layer particles in the area

@@ -57,9 +57,6 @@ RectilinearGrid area_grid_nodes(const AreaGrid& g, const Box& box) {
     return r;
 }
 
-bool vector_valid(const PivVector& v, const AreaFractions& f, const PivOptions& o) {
-    return v.valid && v.peak >= o.min_peak && f.bright + f.shaded >= o.min_fill;
-}
 }  // namespace
 
 void check_options(const PivOptions& o) {
@@ -74,6 +71,7 @@ void check_options(const PivOptions& o) {
     in("--edge", o.camera.edge, 0.05, 10.0, "the edge width of a particle image [px]");
     in("--min-peak", o.min_peak, 0.0, 1.0, "the smallest correlation peak of a valid vector");
     in("--min-fill", o.min_fill, 0.0, 1.0, "the smallest non-dark pixel fraction of a valid vector");
+    in("--median", o.median_threshold, 0.0, 100.0, "the normalised median test threshold (0: off)");
     in("--bubble-threshold", o.bubble_threshold, 0.3, 0.999, "the void fraction of a bubble");
     in("--bright", o.classes.bright, 0.0, 1.0, "the bright-pixel threshold");
     in("--shaded", o.classes.shaded, 0.0, o.classes.bright, "the shaded-pixel threshold (below --bright)");
@@ -118,8 +116,13 @@ PivTotals run_piv(const std::filesystem::path& run_dir, const std::filesystem::p
         PairResult r;
         r.time = fa.time, r.dt = fb.time - fa.time;
         r.piv = piv_field(a, b, r.dt, grid, corr);
-        r.ref = reference_field(fa, fb, box, depth, grid);
+        // vectors of areas without particle images are not measurements; then the median test
         r.fractions = classify(a, grid, o.classes);
+        for (int q = 0; q < grid.count(); ++q)
+            if (r.piv[q].peak < o.min_peak || r.fractions[q].bright + r.fractions[q].shaded < o.min_fill)
+                r.piv[q].valid = false;
+        if (o.median_threshold > 0.0) median_test(r.piv, grid, o.median_threshold);
+        r.ref = reference_field(fa, fb, box, depth, grid);
         if (o.image_every > 0 && n % o.image_every == 0) r.image = a.data;
         results.push_back(std::move(r));
         progress.update(static_cast<double>(n + 1));
@@ -157,7 +160,7 @@ PivTotals run_piv(const std::filesystem::path& run_dir, const std::filesystem::p
         for (std::size_t k = 0; k < na; ++k) {
             const PivVector& v = r.piv[k];
             const AreaReference& ref = r.ref[k];
-            const bool ok = vector_valid(v, r.fractions[k], o);
+            const bool ok = v.valid;
             valid[k] = ok, peak[k] = v.peak;
             if (ok) u_piv[3 * k] = v.u, u_piv[3 * k + 1] = 0.0, u_piv[3 * k + 2] = v.w, ++nvalid;
             if (ref.count) u_dpm[3 * k] = ref.u, u_dpm[3 * k + 1] = 0.0, u_dpm[3 * k + 2] = ref.w;
@@ -220,7 +223,7 @@ PivTotals run_piv(const std::filesystem::path& run_dir, const std::filesystem::p
         {"run", std::filesystem::absolute(run_dir).string()},
         {"options", {{"pixel_m", o.camera.pixel}, {"front_depth_m", depth}, {"shade", o.camera.shade},
                      {"edge_px", o.camera.edge}, {"ia_px", grid.n}, {"step_px", grid.step}, {"overlap", o.overlap},
-                     {"min_peak", o.min_peak}, {"min_fill", o.min_fill}, {"bright", o.classes.bright},
+                     {"min_peak", o.min_peak}, {"min_fill", o.min_fill}, {"median_threshold", o.median_threshold}, {"bright", o.classes.bright},
                      {"shaded", o.classes.shaded}, {"bubble_threshold", o.bubble_threshold}}},
         {"areas", {{"nx", grid.nx}, {"nz", grid.nz}}},
         {"pairs", tot.pairs},

@@ -22,6 +22,7 @@ struct PivOptions {
     double overlap = 0.5;     // overlap of neighbouring areas
     double min_peak = 0.3;    // smallest normalised correlation peak of a valid vector
     double min_fill = 0.3;    // smallest fraction of non-dark pixels of a valid vector
+    double median_threshold = 2.0;  // normalised median test (piv/interrogation.hpp); 0: off
     PixelClasses classes;     // DIA thresholds (defaults follow camera.shade: see check_options)
     double bubble_threshold = 0.8;
     double from = 0.0, to = 1e30;  // analyse the pairs whose first frame lies in [from, to] [s]

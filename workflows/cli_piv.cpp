@@ -30,6 +30,7 @@ void add_piv_commands(CLI::App& app) {
     c->add_option("--edge", a->o.camera.edge, "Edge width of a particle image [px]");
     c->add_option("--min-peak", a->o.min_peak, "Smallest normalised correlation peak of a valid vector");
     c->add_option("--min-fill", a->o.min_fill, "Smallest non-dark pixel fraction of a valid vector");
+    c->add_option("--median", a->o.median_threshold, "Normalised median test threshold (0: off)");
     c->add_option("--bright", a->o.classes.bright, "DIA bright-pixel threshold, 0..1");
     c->add_option("--shaded", a->o.classes.shaded, "DIA shaded-pixel threshold, 0..1");
     c->add_option("--bubble-threshold", a->o.bubble_threshold, "Void fraction above which an area is bubble");

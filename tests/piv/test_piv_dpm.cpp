@@ -1,8 +1,9 @@
-// Virtual PIV/DIA of a real DPM run: a 40 x 7.5 x 80 mm pseudo-2D bed of 900 spheres of 2.5 mm
+// Virtual PIV/DIA of a real DPM run: a 40 x 7.5 x 100 mm pseudo-2D bed of 800 spheres of 2.5 mm
 // (three diameters deep), settled, then stirred by a 10 mm jet; the particle snapshots every
 // 1 ms are the frames of a 1000 frame/s camera. PIV (32 px areas at 0.25 mm/px, 50 % overlap) is
 // compared with the DPM's own mean velocity of the front-layer particles of each area
-// (piv/interrogation.hpp), and the DIA solids fraction after calibration with the DPM's.
+// (piv/interrogation.hpp): the RMS of the difference within 10 % of the RMS speed; the DIA solids
+// fraction after calibration with the DPM's within 0.04 RMS.
 #include <cmath>
 #include <filesystem>
 
@@ -19,12 +20,12 @@ using namespace mlf;
 namespace {
 const char* kBed = R"(
 [dpm]
-box = [0.04, 0.0075, 0.08]
-cells = [4, 1, 8]
+box = [0.04, 0.0075, 0.10]
+cells = [4, 1, 10]
 end_time = 0.14
 seed = 2
 [[dpm.species]]
-count = 900
+count = 800
 [dpm.contact]
 k_n = 2000.0
 [dpm.gas]
@@ -61,8 +62,11 @@ TEST(PivDpm, VelocityAgainstTheDpmFrontLayer) {
                 t.pairs, t.vectors, t.compared, t.rms_error, t.rms_reference, t.calibration.eps_bright,
                 t.calibration.eps_shaded, t.calibration.rms);
     EXPECT_EQ(t.pairs, 50u);
-    EXPECT_GT(t.compared, t.pairs * 20);
-    EXPECT_GT(t.rms_reference, 0.05);  // the bed moves
-    EXPECT_LT(t.rms_error, 1.0);
+    EXPECT_GT(t.vectors, t.pairs * 9 * 24 * 95 / 100 / 2);  // the bed fills about half the image
+    EXPECT_GT(t.rms_reference, 0.2);                        // the bed moves
+    // measured 0.023 m/s = 6.6 % of the RMS speed (0.353 m/s); tolerance 10 %
+    EXPECT_LT(t.rms_error, 0.10 * t.rms_reference);
+    // DIA after calibration: measured RMS 0.023 in eps_s
+    EXPECT_LT(t.calibration.rms, 0.04);
     EXPECT_TRUE(std::filesystem::exists(root / "piv" / "piv.xmf"));
 }
