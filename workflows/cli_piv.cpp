@@ -1,8 +1,10 @@
 // mlf piv RUN_DIR: virtual PIV and DIA of a DPM run folder (piv/piv_run.hpp), with the charts of
 // workflows/plots/piv.py.
+#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "piv/piv_run.hpp"
 #include "workflows/cli.hpp"
@@ -15,7 +17,7 @@ void add_piv_commands(CLI::App& app) {
         std::string run, out;
         piv::PivOptions o;
         double chart_time = -1.0;
-        bool no_plot = false;
+        bool no_plot = false, json = false;
     };
     auto a = std::make_shared<Args>();
     auto* c = app.add_subcommand("piv", "Virtual PIV and DIA of a DPM run: camera images of the front wall, "
@@ -40,9 +42,17 @@ void add_piv_commands(CLI::App& app) {
     c->add_option("--image-every", a->o.image_every, "Keep the image of every n-th analysed pair (0: none)");
     c->add_option("--chart-time", a->chart_time, "Time of the snapshot chart [s] (default: the middle pair)");
     c->add_flag("--no-plot", a->no_plot, "Skip the charts");
+    c->add_flag("--json", a->json, "Print one JSON object (the content of piv.json)");
     c->callback([a] {
         const std::filesystem::path out = a->out.empty() ? std::filesystem::path(a->run) / "piv" : std::filesystem::path(a->out);
         const piv::PivTotals t = piv::run_piv(a->run, out, a->o);
+        if (!a->no_plot) run_plot_script("piv.py", a->chart_time >= 0.0 ? std::vector<std::string>{out.string(), fmt::format("{}", a->chart_time)}
+                                                                        : std::vector<std::string>{out.string()});
+        if (a->json) {
+            std::ifstream in(out / "piv.json");
+            std::cout << nlohmann::json::parse(in).dump() << "\n";
+            return;
+        }
         std::cout << fmt::format("piv: {} pairs, {} valid vectors; against the DPM's front-layer velocity: RMS error "
                                  "{:.4g} m/s over {} areas (RMS DPM speed {:.4g} m/s)\n"
                                  "piv: DIA calibration eps_Br = {:.3f}, eps_Sh = {:.3f}, RMS eps_s {:.3f}; "
@@ -50,10 +60,9 @@ void add_piv_commands(CLI::App& app) {
                                  t.pairs, t.vectors, t.rms_error, t.compared, t.rms_reference,
                                  t.calibration.eps_bright, t.calibration.eps_shaded, t.calibration.rms,
                                  t.bubble_rms_relative, t.bubble_pairs);
-        if (a->no_plot) return;
-        std::vector<std::string> args{out.string()};
-        if (a->chart_time >= 0.0) args.push_back(fmt::format("{}", a->chart_time));
-        for (const auto& png : run_plot_script("piv.py", args)) std::cout << "piv: chart " << png.string() << "\n";
+        if (!a->no_plot)
+            for (const char* png : {"piv_fig5.png", "piv_fig6.png", "piv_series.png"})
+                if (std::filesystem::exists(out / png)) std::cout << "piv: chart " << (out / png).string() << "\n";
     });
 }
 

@@ -89,6 +89,7 @@ TEST(Piv, UniformShiftWithinATenthOfAPixel) {
         (interior(g, k) ? worst : worst_border) = std::max(interior(g, k) ? worst : worst_border, e);
         EXPECT_NEAR(v.u, v.dx * kPixel / dt, 1e-12);  // eq. 8 with M = 1/pixel
     }
+    std::printf("uniform shift: largest error %.3f px inside, %.3f px at the image edge\n", worst, worst_border);
     EXPECT_LT(worst, 0.1) << "largest displacement error " << worst << " px";
     // at the image's edge particle images leave the field of view: loss of pairs
     EXPECT_LT(worst_border, 0.7) << "largest displacement error at the edge " << worst_border << " px";
