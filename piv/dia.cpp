@@ -61,8 +61,9 @@ DiaCalibration calibrate(const std::vector<AreaFractions>& f, const std::vector<
     return c;
 }
 
-std::vector<AreaBubble> find_area_bubbles(const std::vector<int>& mask, const AreaGrid& grid) {
-    std::vector<int> label(mask.size(), -1), stack;
+std::vector<AreaBubble> find_area_bubbles(const std::vector<int>& mask, const AreaGrid& grid,
+                                          std::vector<int>* in_bubble) {
+    std::vector<int> label(mask.size(), -1), stack, top_region;
     std::vector<AreaBubble> out;
     const double cell = grid.step * grid.pixel;
     for (int seed = 0; seed < grid.count(); ++seed) {
@@ -89,6 +90,12 @@ std::vector<AreaBubble> find_area_bubbles(const std::vector<int>& mask, const Ar
         b.x /= b.areas, b.z /= b.areas;
         b.diameter = std::sqrt(4.0 * b.areas * cell * cell / std::numbers::pi);
         if (!top) out.push_back(b);
+        else top_region.push_back(id);
+    }
+    if (in_bubble) {
+        in_bubble->assign(mask.size(), 0);
+        for (std::size_t k = 0; k < mask.size(); ++k)
+            (*in_bubble)[k] = label[k] >= 0 && std::find(top_region.begin(), top_region.end(), label[k]) == top_region.end();
     }
     std::sort(out.begin(), out.end(), [](const AreaBubble& a, const AreaBubble& b) { return a.areas > b.areas; });
     return out;

@@ -49,7 +49,9 @@ struct AreaBubble {
     int areas = 0;
 };
 
-// Bubbles of the mask (1 = void fraction above the threshold), largest first.
-std::vector<AreaBubble> find_area_bubbles(const std::vector<int>& mask, const AreaGrid& grid);
+// Bubbles of the mask (1 = void fraction above the threshold), largest first; `in_bubble`, if
+// given, gets 1 for the areas of the bubbles kept (not the space above the bed), else 0.
+std::vector<AreaBubble> find_area_bubbles(const std::vector<int>& mask, const AreaGrid& grid,
+                                          std::vector<int>* in_bubble = nullptr);
 
 }  // namespace mlf::piv

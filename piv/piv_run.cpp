@@ -173,9 +173,10 @@ PivTotals run_piv(const std::filesystem::path& run_dir, const std::filesystem::p
             eps_dpm[k] = ref.eps_s;
             se2 += (eps_dia[k] - eps_dpm[k]) * (eps_dia[k] - eps_dpm[k]);
             mask[k] = 1.0 - eps_dia[k] > o.bubble_threshold;
-            bubble[k] = mask[k];
         }
-        const std::vector<AreaBubble> bubbles = find_area_bubbles(mask, grid);
+        std::vector<int> in_bubble;
+        const std::vector<AreaBubble> bubbles = find_area_bubbles(mask, grid, &in_bubble);
+        for (std::size_t k = 0; k < na; ++k) bubble[k] = in_bubble[k];
         const double d_dia = bubbles.empty() ? 0.0 : bubbles.front().diameter;
         const double d_dpm = dpm_bubbles.at(r.time, 0.5 * r.dt);
         if (std::isfinite(d_dpm) && d_dpm > 0.0 && d_dia > 0.0) {

@@ -6,6 +6,7 @@
 // DIA fractions of eq. 10 (Deen et al. 2006) on a known image, the calibration recovers known
 // coefficients, and the bubble regions; an interrogation area larger than the image and a run
 // folder without snapshots are input errors.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -206,8 +207,12 @@ TEST(Dia, FractionsCalibrationAndBubbles) {
     for (int j : {1, 2})
         for (int i : {1, 2}) mask[j * 6 + i] = 1;
     for (int j = 2; j < 5; ++j) mask[j * 6 + 5] = 1;
-    const auto bubbles = find_area_bubbles(mask, bg);
+    std::vector<int> in_bubble;
+    const auto bubbles = find_area_bubbles(mask, bg, &in_bubble);
     ASSERT_EQ(bubbles.size(), 1u);
+    EXPECT_EQ(std::count(in_bubble.begin(), in_bubble.end(), 1), 4);
+    EXPECT_EQ(in_bubble[1 * 6 + 1], 1);
+    EXPECT_EQ(in_bubble[4 * 6 + 5], 0);
     EXPECT_EQ(bubbles[0].areas, 4);
     EXPECT_NEAR(bubbles[0].diameter, std::sqrt(4.0 * 4 * std::pow(16 * kPixel, 2) / M_PI), 1e-12);
     EXPECT_NEAR(bubbles[0].x, bg.x0 + (0.5 * (16 + 32) + 16) * kPixel, 1e-12);

@@ -64,7 +64,7 @@ def main():
     xc, zc, xn, zn = grid(h5)
     pixel, x0, z0 = img.attrs["pixel_m"], img.attrs["x0_m"], img.attrs["z0_m"]
     spacing = xc[1] - xc[0] if len(xc) > 1 else 0.01
-    scale = REF_SPEED / (2.0 * spacing)  # the 1 m/s vector spans one area width (two spacings)
+    scale = REF_SPEED / (6.0 * spacing)  # the 1 m/s vector spans three area widths (six spacings)
     extent_x, extent_z = (xn[0], xn[-1]), (zn[0], zn[-1])
     aspect_h = 6.2
 
@@ -106,6 +106,8 @@ def main():
     fig, axes = plt.subplots(1, 4, figsize=(11.0, aspect_h), sharey=True)
     u_piv, u_dpm = field(h5, s6, "u_piv"), field(h5, s6, "u_dpm")
     vmax = np.nanmax(np.hypot(u_dpm[:, 0, :, 0], u_dpm[:, 0, :, 2])) if np.isfinite(u_dpm).any() else 1.0
+    for ax in axes:
+        ax.grid(False)
     for ax, u, title in ((axes[0], u_piv, "PIV speed [m/s]"), (axes[1], u_dpm, "DPM speed [m/s]")):
         sp = np.hypot(u[:, 0, :, 0], u[:, 0, :, 2])
         m = ax.pcolormesh(xn, zn, np.ma.masked_invalid(sp), cmap="viridis", vmin=0, vmax=vmax, shading="flat")
