@@ -19,6 +19,7 @@ mlf_add_module(core
     grid/staggered_grid.cpp
     grid/boundary.cpp
     grid/pressure_solver.cpp
+    grid/banded_cholesky.cpp
     hdf5_file.cpp
     xdmf.cpp
   DEPENDS

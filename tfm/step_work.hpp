@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "closures/drag_law.hpp"
+#include "tfm/cell_system.hpp"
 #include "tfm/padded_field.hpp"
 #include "tfm/tfm_settings.hpp"
 #include "tfm/tfm_state.hpp"
@@ -46,6 +47,7 @@ struct StepWork {
     FaceCoefficients fx, fz;                    // x faces and z faces
     std::vector<double> inflow;                 // superficial gas inflow per z_min face [m/s]
     std::vector<double> solids_flux_x, solids_flux_z;  // final ε̃_s u_s per face (for the Θ transport)
+    CellSystem solids_system, theta_system;     // implicit solids pressure, granular energy (kept storage)
     void resize(const grid::StaggeredGrid& g);
 };
 

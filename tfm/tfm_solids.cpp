@@ -65,7 +65,7 @@ void solids_continuity(const TfmSettings& s, StepWork& w, double dt, const TfmSt
 
     // Newton passes: ε_k → ε_{k+1} = ε_k + y/P′(ε_k).
     const double V = g.cell_volume(), ax = g.face_area(0), az = g.face_area(2);
-    CellSystem sys;
+    CellSystem& sys = w.solids_system;
     sys.reset(g);
     sys.px = w.px;
     sys.pz = w.pz;
@@ -145,6 +145,12 @@ void solids_continuity(const TfmSettings& s, StepWork& w, double dt, const TfmSt
     for (auto* u : {&next.u_g, &next.u_s}) copy_periodic(g, w, &(*u)[0], &(*u)[2]);
     copy_periodic(g, w, &f.x, &f.z);
     next.eps_s.data = apply_fluxes(g, w, old.eps_s.data, f, dt);
+    // The Newton passes stop at an ε_s change of solids_pressure_tolerance, so a nearly empty cell
+    // under a packed plug can end that far below zero: round-off of the iteration, not transport.
+    // Such values are set to zero (a solids mass change below tolerance × cell volume); anything
+    // more negative is left for the step check to reject.
+    for (double& e : next.eps_s.data)
+        if (e < 0.0 && e > -s.numerics.solids_pressure_tolerance) e = 0.0;
     w.solids_flux_x = std::move(f.x);
     w.solids_flux_z = std::move(f.z);
 }

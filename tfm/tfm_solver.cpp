@@ -69,7 +69,7 @@ TfmSolver::TfmSolver(TfmSettings settings)
     : settings_((validate(settings), std::move(settings))),
       drag_(make_drag_law(settings_.drag)),
       work_(std::make_unique<detail::StepWork>()),
-      pressure_(settings_.grid, grid::PressureSolverSettings{grid::LinearSolverKind::ConjugateGradient,
+      pressure_(settings_.grid, grid::PressureSolverSettings{grid::LinearSolverKind::Direct,
                                                              settings_.numerics.linear_tolerance, 5000}),
       dt_(settings_.numerics.dt_initial) {
     work_->resize(settings_.grid);

@@ -46,7 +46,7 @@ void granular_energy(const TfmSettings& s, StepWork& w, double dt, const TfmStat
     const auto& set = s.ktgf;
     const double rho = s.phases.rho_s, V = g.cell_volume(), ax = g.face_area(0), az = g.face_area(2);
     const double th_min = s.numerics.theta_min;
-    CellSystem sys;
+    CellSystem& sys = w.theta_system;
     sys.reset(g);
     sys.px = w.px;
     sys.pz = w.pz;

@@ -11,19 +11,25 @@
 // Along a periodic axis of `bc` the first and last cells are neighbours through the boundary face,
 // with K of that face (the caller gives faces 0 and n the same K).
 // The matrix is symmetric positive (semi-)definite: conjugate gradients with a diagonal
-// preconditioner by default, BiCGSTAB on request. With no Dirichlet face the level of p is free:
-// the right-hand side is made mean-free and the solution shifted to zero mean.
+// preconditioner by default, BiCGSTAB on request, or a direct band Cholesky factorisation
+// (core/grid/banded_cholesky.hpp) where the system is definite (some pressure outlet) and its
+// bandwidth in the natural cell order is small (a pseudo-2D grid: nx); otherwise "direct" falls
+// back to conjugate gradients. With no Dirichlet face the level of p is free: the right-hand side
+// is made mean-free and the solution shifted to zero mean.
 // A solve that does not reach the tolerance throws SolverError saying what to change.
 #include <array>
+#include <span>
 #include <string>
+#include <vector>
 
+#include "core/grid/banded_cholesky.hpp"
 #include "core/grid/boundary.hpp"
 #include "core/grid/staggered_grid.hpp"
 
 namespace mlf::grid {
 
-enum class LinearSolverKind { ConjugateGradient, BiCgStab };
-LinearSolverKind linear_solver_from_string(const std::string& name);  // "cg" | "bicgstab"
+enum class LinearSolverKind { ConjugateGradient, BiCgStab, Direct };
+LinearSolverKind linear_solver_from_string(const std::string& name);  // "cg" | "bicgstab" | "direct"
 
 struct PressureSolverSettings {
     LinearSolverKind kind = LinearSolverKind::ConjugateGradient;
@@ -47,8 +53,12 @@ public:
     const PressureSolverSettings& settings() const { return settings_; }
 
 private:
+    // Factors the assembled band matrix_ and solves it for b into x.
+    PressureSolveReport solve_direct(std::span<const double> b, std::span<double> x);
     StaggeredGrid grid_;
     PressureSolverSettings settings_;
+    BandedCholesky matrix_, factor_;  // direct solves: the assembled band and its factor
+    std::vector<double> work_;
 };
 
 }  // namespace mlf::grid

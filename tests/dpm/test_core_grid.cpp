@@ -1,9 +1,12 @@
 // core/grid: staggered indexing, jet inflow and the pressure solver against exact solutions.
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
+#include "core/grid/banded_cholesky.hpp"
 #include "core/grid/boundary.hpp"
 #include "core/grid/pressure_solver.hpp"
 #include "core/grid/staggered_grid.hpp"
@@ -93,4 +96,64 @@ TEST(PressureSolver, NonConvergenceIsSolverError) {
     CellField rhs(g, 1.0), p(g, 0.0);
     PressureSolver starved(g, {LinearSolverKind::ConjugateGradient, 1e-14, 2});
     EXPECT_THROW(starved.solve(Kf, rhs, bc, p), SolverError);
+}
+
+// A 5-point system on 7 × 9 cells with strongly varying link weights (1e-4 … 1e4, as the face
+// coefficients of a packed zone next to a bubble) and a positive diagonal: the band Cholesky
+// answer reproduces a manufactured solution to round-off, and an indefinite matrix is refused.
+TEST(BandedCholesky, SolvesStiffFivePointSystemAndRefusesIndefinite) {
+    const std::size_t nx = 7, nz = 9, n = nx * nz;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> expo(-4.0, 4.0);
+    BandedCholesky A;
+    A.reset(n, nx);
+    for (std::size_t c = 0; c < n; ++c) A.at(c, c) = 1e-3;
+    for (std::size_t k = 0; k < nz; ++k)
+        for (std::size_t i = 0; i < nx; ++i) {
+            const std::size_t c = i + nx * k;
+            if (i > 0) A.add_link(c - 1, c, std::pow(10.0, expo(rng)));
+            if (k > 0) A.add_link(c - nx, c, std::pow(10.0, expo(rng)));
+        }
+    std::vector<double> exact(n), b(n);
+    for (std::size_t c = 0; c < n; ++c) exact[c] = std::sin(0.3 * static_cast<double>(c)) + 2.0;
+    A.multiply(exact, b);
+    BandedCholesky L = A;
+    ASSERT_TRUE(L.factor());
+    std::vector<double> x = b;
+    L.solve(x);
+    for (std::size_t c = 0; c < n; ++c) EXPECT_NEAR(x[c], exact[c], 1e-7 * std::abs(exact[c]));
+    BandedCholesky bad = A;
+    bad.at(5, 5) = -1.0;
+    EXPECT_FALSE(bad.factor());
+}
+
+// The direct pressure solve gives the conjugate-gradient answer on a definite problem (outlet on
+// top, variable K) and falls back to conjugate gradients on the singular closed box.
+TEST(PressureSolver, DirectAgreesWithConjugateGradients) {
+    StaggeredGrid g({12, 1, 20}, {0.01, 0.02, 0.01});
+    BoundaryConditions bc;
+    bc.face(2, 0).kind = BoundaryKind::Inlet;
+    bc.face(2, 1).kind = BoundaryKind::PressureOutlet;
+    bc.face(2, 1).pressure = 50.0;
+    FaceField Kf(g, 1.0);
+    for (int a : {0, 2})
+        for (std::size_t f = 0; f < Kf[a].size(); ++f) Kf[a][f] = std::pow(10.0, static_cast<double>(f % 7) - 3.0);
+    CellField rhs(g, 0.0);
+    for (std::size_t c = 0; c < g.cell_count(); ++c) rhs[c] = std::cos(0.1 * static_cast<double>(c)) * 1e-4;
+    CellField p_cg(g, 0.0), p_direct(g, 0.0);
+    PressureSolver cg(g, {LinearSolverKind::ConjugateGradient, 1e-13, 20000});
+    PressureSolver direct(g, {LinearSolverKind::Direct, 1e-12, 20000});
+    cg.solve(Kf, rhs, bc, p_cg);
+    const auto rep = direct.solve(Kf, rhs, bc, p_direct);
+    EXPECT_LT(rep.relative_residual, 1e-12);
+    for (std::size_t c = 0; c < g.cell_count(); ++c) EXPECT_NEAR(p_direct[c], p_cg[c], 1e-8 * std::abs(p_cg[c]) + 1e-9);
+    BoundaryConditions closed;
+    CellField src(g, 0.0), q(g, 0.0);
+    src[g.cell(1, 0, 1)] = 1.0;
+    src[g.cell(10, 0, 18)] = -1.0;
+    EXPECT_NO_THROW(direct.solve(FaceField(g, 1.0), src, closed, q));
+    double mean = 0.0;
+    for (double v : q.data) mean += v;
+    EXPECT_NEAR(mean, 0.0, 1e-9);
+    EXPECT_GT(q[g.cell(1, 0, 1)], q[g.cell(10, 0, 18)]);
 }
