@@ -18,9 +18,11 @@ mlf_add_module(core
     run_folder.cpp
     grid/staggered_grid.cpp
     grid/boundary.cpp
+    grid/bubbles.cpp
     grid/pressure_solver.cpp
     grid/banded_cholesky.cpp
     hdf5_file.cpp
+    checkpoint.cpp
     xdmf.cpp
   DEPENDS
     Eigen3::Eigen fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json mlf_hdf5)
