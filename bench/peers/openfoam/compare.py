@@ -12,7 +12,8 @@ Definitions (the same for both codes): the profile is ε_s averaged over the wid
 row), then over time; the bed height is the lowest height where that profile falls below 0.1
 (linear between row centres); ΔP is the inlet-face pressure (linear extrapolation of the two bottom
 rows' width means) minus the outlet pressure minus the gas head ρ_g g H, divided by the bed weight
-W = ε_bed H_bed (ρ_s − ρ_g) g of the initial bed.
+W = ε_bed H_bed (ρ_s − ρ_g) g of the initial bed; the solids centroid is ∫ z ε_s dz / ∫ ε_s dz of
+the profile (a bed-height measure that does not depend on a threshold).
 """
 import csv
 import json
@@ -57,6 +58,10 @@ def bed_height(z, profile):
     return float("nan")
 
 
+def centroid(z, profile):
+    return float((z * profile).sum() / profile.sum())
+
+
 def inlet_pressure(rows):
     return 1.5 * rows[0] - 0.5 * rows[1]
 
@@ -91,7 +96,10 @@ def main():
         "mlf_samples": len(steps),
         "bed_height_m": {"openfoam": bed_height(z, of_eps), "mlf": bed_height(z, mlf_eps)},
         "dp_over_weight": {"openfoam": of_dp / W, "mlf": float(mlf_dp.mean()) / W},
+        "solids_centroid_m": {"openfoam": centroid(z, of_eps), "mlf": centroid(z, mlf_eps)},
         "mlf_dp_std_over_weight": float(mlf_dp.std()) / W,
+        # The window's two halves: how much the time mean of a slugging bed moves over half a window.
+        "mlf_dp_half_window_means_over_weight": [float(h.mean()) / W for h in np.array_split(mlf_dp, 2)],
         "eps_profile_rms_difference": float(np.sqrt(np.mean((mlf_eps - of_eps) ** 2))),
         "weight_Pa": W,
         "openfoam_gas_temperature_in_bed_K": float(t_air[: int(BED / dz)].mean()),
@@ -111,7 +119,7 @@ def main():
             w.writerow([f"{z[k]:.4f}", f"{of_eps[k]:.5f}", f"{mlf_eps[k]:.5f}"])
     os.replace(tmp, out_csv)
 
-    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    fig, ax = plt.subplots(figsize=(6.0, 6.5))
     ax.plot(of_eps, z, label=f"OpenFOAM twoPhaseEulerFoam (bed {bh['openfoam']:.3f} m, ΔP/W {dpw['openfoam']:.3f})",
             color="tab:blue")
     ax.plot(mlf_eps, z, "--", label=f"mlf tfm twin (bed {bh['mlf']:.3f} m, ΔP/W {dpw['mlf']:.3f})", color="tab:red")
@@ -119,9 +127,9 @@ def main():
     ax.set_xlabel(f"solids fraction, width- and time-averaged over {t0:g}–{t1:g} s")
     ax.set_ylabel("height z [m]")
     ax.set_xlim(0, 0.65)
-    ax.set_ylim(0, 0.9)
-    ax.set_title("fluidisedBed tutorial: OpenFOAM against the mlf twin")
-    ax.legend(loc="upper right")
+    ax.set_ylim(0, HEIGHT)
+    ax.set_title("fluidisedBed tutorial: OpenFOAM against the mlf twin", fontsize=10)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.11))
     save(fig, out_png)
     print(json.dumps(result))
 
