@@ -20,6 +20,7 @@ mlf_add_module(core
     grid/boundary.cpp
     grid/bubbles.cpp
     grid/pressure_solver.cpp
+    grid/banded_cholesky.cpp
     hdf5_file.cpp
     checkpoint.cpp
     xdmf.cpp
