@@ -39,10 +39,23 @@ def _ensure_three_ticks(ax):
     decade), so every axis carries at least three labelled ticks."""
     from matplotlib.ticker import FuncFormatter, LogLocator
 
+    from matplotlib.ticker import FormatStrFormatter, MaxNLocator
+
     for which in ("x", "y"):
         scale = ax.get_xscale() if which == "x" else ax.get_yscale()
         n = _labelled_ticks(ax, which)
-        if scale != "log" or n >= 3 or n == 0:  # 0: labels hidden on purpose (shared axis, colour bar)
+        if n >= 3 or n == 0:  # 0: labels hidden on purpose (shared axis, colour bar)
+            continue
+        if scale == "linear":  # a narrow panel: three ticks, short labels, slanted on x
+            axis = ax.xaxis if which == "x" else ax.yaxis
+            axis.set_major_locator(MaxNLocator(nbins=3, min_n_ticks=3))
+            axis.set_major_formatter(FormatStrFormatter("%g"))
+            if which == "x":
+                for label in ax.get_xticklabels():
+                    label.set_rotation(40)
+                    label.set_horizontalalignment("right")
+            continue
+        if scale != "log":
             continue
         axis = ax.xaxis if which == "x" else ax.yaxis
         axis.set_major_locator(LogLocator(base=10, numticks=30))  # every decade labelled
@@ -54,11 +67,14 @@ def _ensure_three_ticks(ax):
 
 
 def _data_points_display(ax):
-    """Display coordinates of every plotted point (lines, markers, scatter, error bars) of `ax`."""
+    """Display coordinates of every plotted point (lines in data coordinates, markers, scatter, error
+    bars) of `ax`."""
     import numpy as np
 
     pts = []
     for line in ax.get_lines():
+        if line.get_transform() != ax.transData:  # reference lines (axvline, axhline) are not data
+            continue
         xy = np.column_stack([np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)])
         if len(xy):
             pts.append(line.get_transform().transform(xy))
