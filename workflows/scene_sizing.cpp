@@ -318,6 +318,7 @@ void tfm_scene_from_dpm(Case& c, Manifest& m) {
     take("bed_height", bed_height);
     take("packing", scene.packing);
     take("end_time", d.real("end_time"));
+    take("average_start", d.table("output").real("average_start"));  // the same averaging window
     // Also with a closure file: the standard-closure twin of the pipeline drops the file and then
     // uses [tfm.ktgf], which should describe the same particles.
     if (t.has_table("ktgf") && !given(t.table("ktgf"), "e")) {
