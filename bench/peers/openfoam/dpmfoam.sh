@@ -16,14 +16,8 @@ end=${2:-0.05}
 write=${3:-0.01}
 out=${4:-$(mktemp -d)}
 mkdir -p "$out"
-if ! command -v DPMFoam >/dev/null 2>&1; then
-    echo "installing Debian's openfoam and openfoam-examples packages" >&2
-    apt-get install -y openfoam openfoam-examples >/dev/null
-fi
-export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-tutorial=$(find /usr/share/doc/openfoam-examples -type d -path '*lagrangian/DPMFoam/Goldschmidt' | head -1)
-[ -n "$tutorial" ] || { echo "DPMFoam Goldschmidt tutorial not found" >&2; exit 1; }
-work=$(mktemp -d)
+. "$here/tutorial.sh"
+openfoam_tutorial DPMFoam lagrangian/DPMFoam/Goldschmidt
 cp -r "$tutorial"/. "$work"/
 cd "$work"
 find . -name '*.gz' -exec gunzip -f {} +

@@ -12,15 +12,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 mlf=$(cd "$(dirname "${1:-$root/build/mlf}")" && pwd)/$(basename "${1:-$root/build/mlf}")
 end=${2:-2}
-if ! command -v twoPhaseEulerFoam >/dev/null 2>&1; then
-    echo "installing Debian's openfoam and openfoam-examples packages" >&2
-    apt-get install -y openfoam openfoam-examples >/dev/null
-fi
-# Debian's binaries find their etc/ (controlDict, cellModels) through WM_PROJECT_DIR.
-export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-tutorial=$(find /usr/share/doc/openfoam-examples -type d -path '*twoPhaseEulerFoam/laminar/fluidisedBed' | head -1)
-[ -n "$tutorial" ] || { echo "fluidisedBed tutorial not found" >&2; exit 1; }
-work=$(mktemp -d)
+. "$here/tutorial.sh"
+openfoam_tutorial twoPhaseEulerFoam twoPhaseEulerFoam/laminar/fluidisedBed
 out=${3:-$work}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
