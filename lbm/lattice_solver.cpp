@@ -115,7 +115,10 @@ bool StepMeasure::finite() const {
 LatticeSolver::LatticeSolver(const VoxelGeometry& geometry, CollisionModel collision, BoundaryScheme boundary,
                              Storage storage)
     : geometry_(geometry), collision_(std::move(collision)), boundary_(boundary) {
-    if (resolve_storage(storage, geometry.voxel_solid_fraction(), collision_) == Storage::Packed) {
+    // (A lattice too large for the packed storage's 32-bit link offsets runs dense unless the
+    // packed storage is asked for by name, which then fails with the reason.)
+    if (resolve_storage(storage, geometry.voxel_solid_fraction(), collision_) == Storage::Packed &&
+        (storage == Storage::Packed || PackedLattice::fits(geometry))) {
         packed_ = std::make_unique<PackedLattice>(geometry, boundary);
         return;
     }

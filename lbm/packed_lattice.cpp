@@ -31,6 +31,11 @@ constexpr int kPrefetch = 32;
 constexpr int kDirs = kQ - 1;  // the moving directions 1..18
 // The same for the links' streams (c1, a, t), in links (~5 per group of 8 cells): 6 groups ahead.
 constexpr int kPrefetchLinks = 32;
+// Even sweeps take the links' wall populations one block of kBlock groups ahead (their scattered
+// stores long settled when the block's loads come) and prefetch the populations kPrefetchEven
+// doubles ahead, so that the block ahead is in cache when its links are gathered.
+constexpr int kBlock = 4;
+constexpr int kPrefetchEven = 64;
 
 // The closures of boundary.hpp as the packed storage evaluates them: the wall population of link
 // (x_f, i) is w = p + beta b with p = alpha a + gamma t (a = f_i*(x_f), t = f_ib*(x_f) after the
@@ -55,6 +60,16 @@ LinkCoefficients link_coefficients(BoundaryScheme scheme, const BoundaryLink& l)
 }
 }  // namespace
 
+// The even sweep's link slots are 32-bit offsets into the 19 population arrays: 19 strides of the
+// stored fluid cells (each plane padded to 8 cells) below 2^31, about 113 million fluid cells.
+bool PackedLattice::fits(const VoxelGeometry& geometry) {
+    const auto& solid = geometry.solid();
+    const std::int64_t fluid = std::count(solid.begin(), solid.end(), std::uint8_t(0));
+    return geometry.cells() <= std::numeric_limits<std::int32_t>::max() &&
+           std::int64_t(kQ) * population_stride(fluid + 8 * std::int64_t(geometry.nz())) <=
+               std::numeric_limits<std::int32_t>::max();
+}
+
 bool PackedLattice::available() {
 #ifdef MLF_LBM_PACKED
     return true;
@@ -68,8 +83,11 @@ PackedLattice::PackedLattice(const VoxelGeometry& geometry, BoundaryScheme bound
     const int n = geometry.n(), nz = geometry.nz();
     const std::int64_t N = geometry.cells();
     const std::uint8_t* solid = geometry.solid().data();
-    if (N > std::numeric_limits<std::int32_t>::max())
-        throw SolverError(fmt::format("lattice of {} cells: the packed storage indexes at most 2^31 cells", N));
+    if (!fits(geometry))
+        throw SolverError(fmt::format("lattice of {} cells: the packed storage addresses its 19 population arrays "
+                                      "with 32-bit offsets (about 113 million fluid cells); use the dense storage "
+                                      "or more ranks",
+                                      N));
     // Packed index of every fluid cell, row order; each stored plane padded to 8 cells.
     std::vector<std::int32_t> pk(std::size_t(N), -1);
     std::vector<std::int64_t> cell_of;
@@ -157,6 +175,11 @@ PackedLattice::PackedLattice(const VoxelGeometry& geometry, BoundaryScheme bound
                 if (lmask_[g * kDirs + std::size_t(k)] & (1u << l)) {
                     const std::int32_t gl = geometry_link(cell_of[std::size_t(p0 + l)], k + 1);
                     packed_link_[std::size_t(gl)] = next_link++;
+                    // Slots i and opposite(i) of x_f, from the first own cell (the even sweep's
+                    // gathers and scatters).
+                    const std::int64_t rel = p0 + l - own0_;
+                    slot_i_.push_back(std::int32_t((k + 1) * S + rel));
+                    slot_ib_.push_back(std::int32_t(opposite(k + 1) * S + rel));
                     const LinkCoefficients c = link_coefficients(boundary, links[std::size_t(gl)]);
                     beta_.push_back(c.beta);
                     if (boundary == BoundaryScheme::Bouzidi) {
@@ -213,6 +236,7 @@ PackedLattice::PackedLattice(const VoxelGeometry& geometry, BoundaryScheme bound
                 for (int l = 0; l < 8; ++l) meta_blob_.push_back(std::max(idx[k][l], std::int32_t(0)));
         }
     }
+    link_begin_.push_back(next_link);  // the end of the last group's links
     if (std::size_t(next_link) != links.size())
         throw SolverError(fmt::format("packed lattice: {} of {} boundary links placed", next_link, links.size()));
     // At rest the wall populations are those of the rest state (what the dense storage's wall
@@ -239,6 +263,7 @@ std::int64_t PackedLattice::bytes() const {
            std::int64_t(run_z_.size()) * (4 + 32) +
            std::int64_t(meta_blob_.size()) * 4 +
            std::int64_t(beta_.size() + alpha_.size() + gamma_.size() + wall_a_.size() + part_.size()) * 8 +
+           std::int64_t(slot_i_.size() + slot_ib_.size()) * 4 +
            std::int64_t(packed_link_.size()) * (4 + 16);
 }
 
@@ -324,22 +349,51 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
             if (!add_b) return pv;
             return V(_mm512_fmadd_pd(__m512d(coef(Be, lb, mk)), __m512d(b), __m512d(pv)));
         };
-        // Even sweeps, one group ahead (a masked store just before the full load of the same
-        // line would stall its forwarding): w into slot opposite(k) of x, which nothing streamed
-        // into (its source x + c_k is solid); b is in slot k of x.
-        auto even_links = [&](std::int64_t g) {
-            std::uint32_t d = dmask_[std::size_t(g)];
-            if (!d) return;
-            const std::int64_t p0 = own0_ + 8 * g;
-            const std::uint8_t* L = &lmask_[std::size_t(g) * kDirs];
-            std::int32_t lb = link_begin_[std::size_t(g)];
-            prefetch_links(lb);
-            for (; d; d &= d - 1) {
-                const int k = std::countr_zero(d) + 1;
-                const __mmask8 mk = L[k - 1];
-                const V b = add_b ? V(_mm512_load_pd(f + k * S + p0)) : V(_mm512_setzero_pd());
-                _mm512_mask_store_pd(f + opposite(k) * S + p0, mk, __m512d(wall(lb, mk, b)));
-                lb += std::popcount(unsigned(mk));
+        // Even sweeps, per block of kBlock groups: the wall populations w = p + beta b of the
+        // block's links, eight links per vector (b gathered from slot i of x_f, w scattered into
+        // slot opposite(i), which nothing streamed into: its source x_f + c_i is solid), one block
+        // ahead; after the block's cells, the next p = alpha a + gamma t from a = f_i*(x_f) and
+        // t = f_ib*(x_f), gathered from slots opposite(i) and i. (One vector loop over a block's
+        // links instead of one iteration per group and link direction: the even sweep ran 15 %
+        // faster on the EPYC VM. The odd sweep's links stay per group: its wall populations enter
+        // the neighbour loads, which a scatter just before them would stall.)
+        double* const f0 = f + own0_;
+        const std::int32_t* const SI = slot_i_.data();
+        const std::int32_t* const SIB = slot_ib_.data();
+        auto tail = [](std::int32_t n) -> __mmask8 { return n >= 8 ? __mmask8(0xFF) : __mmask8((1u << n) - 1); };
+        auto even_links_before = [&](std::int64_t ga, std::int64_t gb) {
+            const std::int32_t j1 = link_begin_[std::size_t(gb)];
+            for (std::int32_t j = link_begin_[std::size_t(ga)]; j < j1; j += 8) {
+                prefetch_links(j);
+                __builtin_prefetch(SI + j + kPrefetchLinks);
+                __builtin_prefetch(SIB + j + kPrefetchLinks);
+                const __mmask8 m = tail(j1 - j);
+                __m512d w = _mm512_maskz_loadu_pd(m, P + j);
+                if (add_b) {
+                    const __m512d b =
+                        _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SI + j), f0, 8);
+                    w = _mm512_fmadd_pd(_mm512_maskz_loadu_pd(m, Be + j), b, w);
+                }
+                _mm512_mask_i32scatter_pd(f0, m, _mm256_maskz_loadu_epi32(m, SIB + j), w, 8);
+            }
+        };
+        auto even_links_after = [&](std::int64_t ga, std::int64_t gb) {
+            const std::int32_t j1 = link_begin_[std::size_t(gb)];
+            for (std::int32_t j = link_begin_[std::size_t(ga)]; j < j1; j += 8) {
+                const __mmask8 m = tail(j1 - j);
+                const __m512d a =
+                    _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SIB + j), f0, 8);
+                if constexpr (Measure) _mm512_mask_storeu_pd(A + j, m, a);
+                __m512d p = a;
+                if constexpr (Scheme != kBounce) {
+                    const __m512d tv =
+                        _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SI + j), f0, 8);
+                    if constexpr (Scheme == kCli) p = _mm512_fnmadd_pd(_mm512_maskz_loadu_pd(m, Be + j), tv, a);
+                    else
+                        p = _mm512_fmadd_pd(_mm512_maskz_loadu_pd(m, Ga + j), tv,
+                                            _mm512_mul_pd(_mm512_maskz_loadu_pd(m, Al + j), a));
+                }
+                _mm512_mask_storeu_pd(P + j, m, p);
             }
         };
         // Kind: the segment table's (one, two, more segments); Full: 8 cells (unmasked loads and
@@ -392,12 +446,12 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
             }
             V F[kQ];
             F[0] = Full ? V(_mm512_load_pd(f + p0)) : V(_mm512_maskz_load_pd(valid, f + p0));
-            __builtin_prefetch(f + p0 + kPrefetch);
+            __builtin_prefetch(f + p0 + (Odd ? kPrefetch : kPrefetchEven));
 #pragma GCC unroll 18
             for (int k = 1; k < kQ; ++k) {
                 double* const base = f + k * S + p0;
                 if constexpr (!Odd) {
-                    __builtin_prefetch(base + kPrefetch);
+                    __builtin_prefetch(base + kPrefetchEven);
                     F[k] = Full ? V(_mm512_load_pd(base)) : V(_mm512_maskz_load_pd(valid, base));
                 } else {
                     __builtin_prefetch(base + (Kind == 2 ? 0 : o1[k - 1]) + kPrefetch);
@@ -429,24 +483,21 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
                     }
                 }
             }
-            // The next p of the group's links, from a = f_k*(x) and t = f_opposite(k)*(x): even
-            // sweeps have just stored them in slots opposite(k) and k of x, odd ones keep them in
-            // the scratch.
-            if constexpr (Links) {
-                if constexpr (Odd) {
+            // Odd sweeps: the next p of the group's links, from a = f_k*(x) and t = f_opposite(k)*(x),
+            // kept in the scratch.
+            if constexpr (Odd && Links) {
 #pragma GCC unroll 18
-                    for (int k = 1; k < kQ; ++k) _mm512_store_pd(W[k], __m512d(F[k]));
-                }
+                for (int k = 1; k < kQ; ++k) _mm512_store_pd(W[k], __m512d(F[k]));
                 std::int32_t lb = lb0;
                 for (std::uint32_t d = dmask_[std::size_t(g)]; d; d &= d - 1) {
                     const int k = std::countr_zero(d) + 1, o = opposite(k);
                     const __mmask8 mk = L[k - 1];
-                    const V a = Odd ? V(_mm512_load_pd(W[k])) : V(_mm512_load_pd(f + o * S + p0));
+                    const V a = V(_mm512_load_pd(W[k]));
                     if constexpr (Measure) save(A, lb, mk, a);
                     if constexpr (Scheme == kBounce) {
                         save(P, lb, mk, a);
                     } else {
-                        const V tv = Odd ? V(_mm512_load_pd(W[o])) : V(_mm512_load_pd(f + k * S + p0));
+                        const V tv = V(_mm512_load_pd(W[o]));
                         save(P, lb, mk, part(lb, mk, a, tv));
                     }
                     lb += std::popcount(unsigned(mk));
@@ -482,13 +533,19 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
             else if (full) group(K{}, Yes{}, Yes{}, g);
             else group(K{}, No{}, Yes{}, g);
         };
-        if constexpr (!Odd)
-            if (g0 < g1) even_links(g0);
-        for (std::int64_t g = g0; g < g1; ++g) {
-            if constexpr (!Odd) {
-                if (g + 1 < g1) even_links(g + 1);
-                dispatch(K0{}, g);
-            } else {
+        if constexpr (!Odd) {
+            if (g0 < g1) even_links_before(g0, std::min(g0 + kBlock, g1));
+            for (std::int64_t ga = g0; ga < g1; ga += kBlock) {
+                const std::int64_t gb = std::min(ga + kBlock, g1);
+                if (gb < g1) even_links_before(gb, std::min(gb + kBlock, g1));
+                for (std::int64_t g = ga; g < gb; ++g) {
+                    if (valid_[std::size_t(g)] == 0xFF) group(K0{}, Yes{}, No{}, g);
+                    else group(K0{}, No{}, No{}, g);
+                }
+                even_links_after(ga, gb);
+            }
+        } else {
+            for (std::int64_t g = g0; g < g1; ++g) {
                 switch (kind_[std::size_t(g)]) {
                     case 0: dispatch(K0{}, g); break;
                     case 1: dispatch(K1{}, g); break;

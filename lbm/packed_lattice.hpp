@@ -18,12 +18,15 @@
 // f_ib(x_f, t+1) that leaves the wall on link (x_f, i) (ib = opposite(i)) is w = p + beta b, the
 // closures of boundary.hpp split into the part p = alpha a + gamma t known after x_f's collision
 // (a = f_i*(x_f), t = f_ib*(x_f)) and beta b, b = f_i(x_f, t+1) the population x_f streams in next.
-// Each sweep saves p after the collision, one compress per link direction of a group into one
-// stream in (group, direction, lane) order, and the next one expands it and adds beta b: even
-// sweeps one group ahead into the slot of x_f that nothing streamed into (its source x_f + c_i is
-// solid), odd ones into the scratch the neighbour loads merge from. The coefficients (beta, and
-// alpha, gamma for Bouzidi) are read-only streams in the same order. A measured sweep also saves
-// a for the momentum exchange. "Materialised" state (after a measured step or a mass
+// Each sweep saves p after the collision into one stream in (group, direction, lane) order, and
+// the next one adds beta b to it. Even sweeps work on blocks of 4 groups, eight links per vector:
+// b gathered from slot i of x_f and w scattered into slot opposite(i) (which nothing streamed
+// into: its source x_f + c_i is solid) one block ahead, then, after the block's cells, a and t
+// gathered from the slots just written (32-bit slot offsets per link: the packed storage takes at
+// most ~113 million fluid cells, `fits`). Odd sweeps work per group and link direction: p
+// expanded over the lanes, w into the scratch the neighbour loads merge from, then p compressed
+// from the collided populations. The coefficients (beta, and alpha, gamma for Bouzidi) are
+// read-only streams in the same order. A measured sweep also saves a for the momentum exchange. "Materialised" state (after a measured step or a mass
 // correction): the stream holds w itself, which the next sweep takes as it is, as the dense
 // storage takes it from its wall slot.
 //
@@ -31,8 +34,8 @@
 // 37 B of index data (valid lanes, 18 link masks, link directions, link start, kind, segment-table
 // index, run start, run ends) and its segment table (72 / 180 / 576 B for one / two / more
 // segments); per run of fluid cells 36 B (plane, sums of a measured step); per boundary link
-// 24 B (p, beta, a; Bouzidi 40 B with alpha, gamma) + 20 B for the momentum exchange (packed link,
-// the slot of b for either parity). The random phi = 0.3, d = 24 array: ~198 B per fluid cell (`mlf bench lbm`,
+// 32 B (p, beta, a, the two slots; Bouzidi 48 B with alpha, gamma) + 20 B for the momentum exchange
+// (packed link, the slot of b for either parity). The random phi = 0.3, d = 24 array: ~203 B per fluid cell (`mlf bench lbm`,
 // porous_memory_per_fluid_cell_bytes), against ~274 B per fluid cell in the dense storage.
 #include <array>
 #include <cstdint>
@@ -54,6 +57,8 @@ public:
     PackedLattice(const VoxelGeometry& geometry, BoundaryScheme boundary);
     // Whether this build has the vector kernel (AVX-512F + VL); without it the dense storage runs.
     static bool available();
+    // Whether the geometry fits the 32-bit link offsets (else the dense storage runs).
+    static bool fits(const VoxelGeometry& geometry);
 
     // One sweep of the given parity with a two-rate operator (rates w+, w-), body force g; with m,
     // the sums of the step (lattice_solver.hpp) except the forces, which materialise(m) adds.
@@ -102,6 +107,8 @@ private:
     std::vector<double> beta_, alpha_, gamma_, part_, wall_a_;
     // Per geometry link: its packed link, the slot of b for the next sweep even / odd (or -1).
     std::vector<std::int32_t> packed_link_;
+    // Per link in packed order: slots i and opposite(i) of x_f, from the first own cell.
+    std::vector<std::int32_t> slot_i_, slot_ib_;
     std::vector<std::int64_t> b_slot_[2];
     // Runs of fluid cells (own planes, row order): plane, sums of a measured sweep.
     std::vector<int> run_z_;
