@@ -29,7 +29,7 @@ constexpr std::int64_t kParallelCells = 100000;
 // Software prefetch distance along the population streams, in doubles (as the dense sweep).
 constexpr int kPrefetch = 32;
 constexpr int kDirs = kQ - 1;  // the moving directions 1..18
-// The same for the links' streams (c1, a, t), in links (~5 per group of 8 cells): 6 groups ahead.
+// The same for the links' streams (p, beta, ...), in links (~5 per group of 8 cells): 6 groups ahead.
 constexpr int kPrefetchLinks = 32;
 // Even sweeps take the links' wall populations one block of kBlock groups ahead (their scattered
 // stores long settled when the block's loads come) and prefetch the populations kPrefetchEven
@@ -325,11 +325,13 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
         auto coef = [](const double* s, std::int32_t lb, __mmask8 mk) -> V {
             return V(_mm512_maskz_expandloadu_pd(mk, s + lb));
         };
-        // p = alpha a + gamma t from the post-collision a = f_k*, t = f_opposite(k)* of the link cells.
-        auto part = [&](std::int32_t lb, __mmask8 mk, V a, V tv) -> V {
+        // p = alpha a + gamma t from the post-collision a = f_k*, t = f_opposite(k)* of the link cells;
+        // ld(stream) gives the links' coefficients in the lanes of a (expanded per link direction
+        // of a group in odd sweeps, eight consecutive links in even ones).
+        auto part = [&](auto ld, V a, V tv) -> V {
             if constexpr (Scheme == kBounce) return a;
-            else if constexpr (Scheme == kCli) return V(_mm512_fnmadd_pd(__m512d(coef(Be, lb, mk)), __m512d(tv), __m512d(a)));
-            else return V(_mm512_fmadd_pd(__m512d(coef(Ga, lb, mk)), __m512d(tv), __m512d(coef(Al, lb, mk) * a)));
+            else if constexpr (Scheme == kCli) return V(_mm512_fnmadd_pd(__m512d(ld(Be)), __m512d(tv), __m512d(a)));
+            else return V(_mm512_fmadd_pd(__m512d(ld(Ga)), __m512d(tv), __m512d(ld(Al) * a)));
         };
         auto save = [&](double* s, std::int32_t lb, __mmask8 mk, V v) {
             const __mmask8 lo = __mmask8((1u << std::popcount(unsigned(mk))) - 1);
@@ -343,11 +345,11 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
                 __builtin_prefetch(Ga + lb + kPrefetchLinks);
             }
         };
-        // The wall populations w = p + beta b of link direction k of a group.
-        auto wall = [&](std::int32_t lb, __mmask8 mk, V b) -> V {
-            const V pv = coef(P, lb, mk);
+        // The wall populations w = p + beta b, b = bf() (read only where it enters).
+        auto wall = [&](auto ld, auto bf) -> V {
+            const V pv = ld(P);
             if (!add_b) return pv;
-            return V(_mm512_fmadd_pd(__m512d(coef(Be, lb, mk)), __m512d(b), __m512d(pv)));
+            return V(_mm512_fmadd_pd(__m512d(ld(Be)), __m512d(bf()), __m512d(pv)));
         };
         // Even sweeps, per block of kBlock groups: the wall populations w = p + beta b of the
         // block's links, eight links per vector (b gathered from slot i of x_f, w scattered into
@@ -368,32 +370,24 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
                 __builtin_prefetch(SI + j + kPrefetchLinks);
                 __builtin_prefetch(SIB + j + kPrefetchLinks);
                 const __mmask8 m = tail(j1 - j);
-                __m512d w = _mm512_maskz_loadu_pd(m, P + j);
-                if (add_b) {
-                    const __m512d b =
-                        _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SI + j), f0, 8);
-                    w = _mm512_fmadd_pd(_mm512_maskz_loadu_pd(m, Be + j), b, w);
-                }
-                _mm512_mask_i32scatter_pd(f0, m, _mm256_maskz_loadu_epi32(m, SIB + j), w, 8);
+                const V w = wall([&](const double* c) { return V(_mm512_maskz_loadu_pd(m, c + j)); }, [&] {
+                    return V(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SI + j), f0, 8));
+                });
+                _mm512_mask_i32scatter_pd(f0, m, _mm256_maskz_loadu_epi32(m, SIB + j), __m512d(w), 8);
             }
         };
         auto even_links_after = [&](std::int64_t ga, std::int64_t gb) {
             const std::int32_t j1 = link_begin_[std::size_t(gb)];
             for (std::int32_t j = link_begin_[std::size_t(ga)]; j < j1; j += 8) {
                 const __mmask8 m = tail(j1 - j);
-                const __m512d a =
-                    _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SIB + j), f0, 8);
-                if constexpr (Measure) _mm512_mask_storeu_pd(A + j, m, a);
-                __m512d p = a;
-                if constexpr (Scheme != kBounce) {
-                    const __m512d tv =
-                        _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, SI + j), f0, 8);
-                    if constexpr (Scheme == kCli) p = _mm512_fnmadd_pd(_mm512_maskz_loadu_pd(m, Be + j), tv, a);
-                    else
-                        p = _mm512_fmadd_pd(_mm512_maskz_loadu_pd(m, Ga + j), tv,
-                                            _mm512_mul_pd(_mm512_maskz_loadu_pd(m, Al + j), a));
-                }
-                _mm512_mask_storeu_pd(P + j, m, p);
+                auto gather = [&](const std::int32_t* slots) {
+                    return V(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_maskz_loadu_epi32(m, slots + j), f0, 8));
+                };
+                const V a = gather(SIB);
+                if constexpr (Measure) _mm512_mask_storeu_pd(A + j, m, __m512d(a));
+                const V tv = Scheme == kBounce ? a : gather(SI);
+                const V p = part([&](const double* c) { return V(_mm512_maskz_loadu_pd(m, c + j)); }, a, tv);
+                _mm512_mask_storeu_pd(P + j, m, __m512d(p));
             }
         };
         // Kind: the segment table's (one, two, more segments); Full: 8 cells (unmasked loads and
@@ -438,9 +432,9 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
                 for (std::uint32_t d = dmask_[std::size_t(g)]; d; d &= d - 1) {
                     const int k = std::countr_zero(d) + 1, o = opposite(k);
                     const __mmask8 mk = L[k - 1];
-                    const V b = add_b ? nb_load(o, V(_mm512_setzero_pd()), valid & __mmask8(~L[o - 1]))
-                                      : V(_mm512_setzero_pd());
-                    _mm512_store_pd(W[k], __m512d(wall(lb, mk, b)));
+                    const V w = wall([&](const double* c) { return coef(c, lb, mk); },
+                                     [&] { return nb_load(o, V(_mm512_setzero_pd()), valid & __mmask8(~L[o - 1])); });
+                    _mm512_store_pd(W[k], __m512d(w));
                     lb += std::popcount(unsigned(mk));
                 }
             }
@@ -498,7 +492,7 @@ void PackedLattice::sweep_impl(double wp, double wm, const std::array<double, 3>
                         save(P, lb, mk, a);
                     } else {
                         const V tv = V(_mm512_load_pd(W[o]));
-                        save(P, lb, mk, part(lb, mk, a, tv));
+                        save(P, lb, mk, part([&](const double* c) { return coef(c, lb, mk); }, a, tv));
                     }
                     lb += std::popcount(unsigned(mk));
                 }
